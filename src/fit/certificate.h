@@ -1,0 +1,51 @@
+// Certificate: every limit checked on the final spline, recomputed from it
+// independently of the optimizer (DESIGN.md §4). A limit is met when
+// peak / limit <= 1 + kLimitTolerance.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "fit/fit_options.h"
+#include "robot/inverse_dynamics.h"
+#include "robot/robot_model.h"
+#include "spline/cubic_spline.h"
+
+namespace odori {
+
+inline constexpr double kLimitTolerance = 1e-9;
+
+struct LimitCheck {
+  bool enabled = false;
+  double peak = 0.0;    // max |value| over the trajectory (angle: see below)
+  double limit = 0.0;   // the limit the experiment imposed (scaled)
+  double ratio = 0.0;   // peak / limit; 1.0 = at the limit
+  double time_s = 0.0;  // where the peak is
+  bool met = true;
+};
+
+struct JointCertificate {
+  std::string joint;
+  // angle: peak = max |q - mid| over all t, limit = half the buffered range,
+  // so ratio <= 1 means inside [lower + buffer, upper - buffer].
+  LimitCheck angle;
+  double angle_margin_rad = 0.0;  // min distance to the model's range; < 0 is outside
+  LimitCheck velocity;            // exact span peaks of |q̇|
+  LimitCheck acceleration;        // |q̈| at the knots (q̈ is piecewise linear)
+  LimitCheck torque;              // |τ| at every 200 Hz sample
+};
+
+struct Certificate {
+  std::vector<JointCertificate> joints;  // every joint of the spline
+  bool all_met = true;
+  // one line per broken limit: "RARM_JOINT0 velocity 1.23x limit at t=3.405 s"
+  std::vector<std::string> violations;
+};
+
+// Certifies `spline` against the limits in `limits` and the model's table.
+// Torque samples at `rate_hz` over [t0, end]. Joints of the spline missing
+// from the model are an error (std::invalid_argument naming the joint).
+Certificate CertifySpline(const CubicSpline& spline, const RobotModel& robot, InverseDynamics& dynamics,
+                          const LimitOptions& limits, double rate_hz = 200.0);
+
+}  // namespace odori

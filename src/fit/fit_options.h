@@ -1,0 +1,54 @@
+// FitOptions: what the fit optimizes and which limits it enforces. Field
+// names follow the config keys fit.* (issue #4); an unset optional disables
+// that limit.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace odori {
+
+enum class SolverKind { kAlm, kThesis, kNone };
+enum class VelocityMode { kExact, kThesis };   // exact span peak | begin+middle only
+enum class TorqueSamples { kAll, kKnots };     // every 200 Hz sample | span starts
+
+struct LimitOptions {
+  // angle: control points bounded to [lower + buffer, upper - buffer]
+  std::optional<double> angle_buffer_rad = 0.0873;  // [rad]; nullopt = no angle limit
+  // velocity: |q̇| <= scale * model velocity limit
+  std::optional<double> velocity_scale = 1.0;
+  VelocityMode velocity_mode = VelocityMode::kExact;
+  // acceleration: |q̈| <= limit, the same absolute limit for every joint
+  std::optional<double> acceleration_limit;  // [rad/s^2]
+  // torque: |τ| <= scale * model effort limit, τ = ID(q, q̇, q̈) all joints coupled
+  std::optional<double> torque_scale = 1.0;
+  TorqueSamples torque_samples = TorqueSamples::kAll;
+};
+
+struct HandOptions {
+  double weight = 5.0;                                 // w of thesis eq. (5.2)
+  std::vector<std::pair<double, double>> intervals_s;  // [start, end] [s]; empty = off
+};
+
+// Parameters of the thesis baseline's force search (ch. 5.2).
+struct ThesisOptions {
+  double del = 1e-3;       // step of p2 per iteration [rad]
+  int max_allowable = 20;  // iterations allowed with |F| not decreasing
+  int max_iterations = 2000;  // hard cap per joint and period
+};
+
+struct FitOptions {
+  SolverKind solver = SolverKind::kAlm;
+  double knot_period_s = 0.2;        // T [s]
+  std::vector<std::string> joints;   // joints optimized; empty = all but the hands
+  LimitOptions limits;
+  HandOptions hand;
+  ThesisOptions thesis;
+  int max_outer_iterations = 30;     // augmented Lagrangian outer loop
+  double constraint_tolerance = 1e-9;  // relative: peak/limit <= 1 + tol
+  int num_threads = 2;
+};
+
+}  // namespace odori

@@ -1,0 +1,40 @@
+// JointTrajectory: joint angles sampled uniformly in time (200 Hz by default),
+// the value passed from motion/ to fit/ and sim/.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace odori {
+
+inline constexpr double kControlRateHz = 200.0;  // HRP-2's input rate [Hz]
+
+struct JointTrajectory {
+  double t0_s = 0.0;                     // time of the first sample [s]
+  double rate_hz = kControlRateHz;       // samples per second [Hz]
+  std::vector<std::string> joint_names;  // column names
+  Eigen::MatrixXd angles;                // num_samples x num_joints [rad]
+
+  int num_samples() const { return static_cast<int>(angles.rows()); }
+  int num_joints() const { return static_cast<int>(angles.cols()); }
+  double dt() const { return 1.0 / rate_hz; }
+  double time(int sample) const { return t0_s + sample / rate_hz; }
+  double duration_s() const { return num_samples() > 0 ? (num_samples() - 1) / rate_hz : 0.0; }
+  // Column index of `name`, or -1.
+  int JointIndex(const std::string& name) const {
+    for (size_t i = 0; i < joint_names.size(); ++i)
+      if (joint_names[i] == name) return static_cast<int>(i);
+    return -1;
+  }
+};
+
+// The human wrists in the robot's chest frame, scaled to the robot's arm
+// length, for the thesis's hand term (5.2). Same sampling as the trajectory.
+struct HandTargets {
+  Eigen::MatrixXd right;  // num_samples x 3 [m]
+  Eigen::MatrixXd left;   // num_samples x 3 [m]
+};
+
+}  // namespace odori
