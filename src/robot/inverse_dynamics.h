@@ -22,6 +22,37 @@ class InverseDynamics {
   virtual Eigen::MatrixXd MassMatrix(const Eigen::VectorXd& q) = 0;
   // An independent copy for another thread (each owns its scratch state).
   virtual std::unique_ptr<InverseDynamics> Clone() const = 0;
+
+  // tau = Compute(q, qd, qdd) and its partial derivatives by forward finite
+  // differences with step `step` ([rad] for q, [rad/s] for qd): column i of
+  // *dtau_dq [N m/rad] is (tau(q + step e_i) - tau) / step, likewise
+  // *dtau_dqd [N m s/rad]. Resizes the outputs to n and n x n. The derivative
+  // with respect to qdd is MassMatrix(q), exactly. Truncation error is
+  // O(step); the default step balances it against rounding for torques of
+  // order 1-100 N m. This default calls Compute 2n + 1 times; implementations
+  // may override it with something faster that returns the same values.
+  static constexpr double kDefaultDerivativeStep = 1e-7;
+  virtual void ComputeWithDerivatives(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                      const Eigen::VectorXd& qdd, Eigen::VectorXd* tau,
+                                      Eigen::MatrixXd* dtau_dq, Eigen::MatrixXd* dtau_dqd,
+                                      double step = kDefaultDerivativeStep) {
+    const int n = num_joints();
+    *tau = Compute(q, qd, qdd);
+    dtau_dq->resize(n, n);
+    dtau_dqd->resize(n, n);
+    Eigen::VectorXd shifted = q;
+    for (int i = 0; i < n; ++i) {
+      shifted[i] += step;
+      dtau_dq->col(i) = (Compute(shifted, qd, qdd) - *tau) / step;
+      shifted[i] = q[i];
+    }
+    shifted = qd;
+    for (int i = 0; i < n; ++i) {
+      shifted[i] += step;
+      dtau_dqd->col(i) = (Compute(q, shifted, qdd) - *tau) / step;
+      shifted[i] = qd[i];
+    }
+  }
 };
 
 }  // namespace odori

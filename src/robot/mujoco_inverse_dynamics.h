@@ -1,6 +1,15 @@
 // InverseDynamics through MuJoCo's mj_inverse, which includes armature and
 // passive joint forces (mj_rne does not). Owns its mjData, so one instance per
 // thread; Clone() makes another.
+//
+// The torque is free-space inverse dynamics, tau = M(q) qdd + c(q, qd) + g(q)
+// with armature, the force the actuators must deliver along the reference.
+// The joint damping of a servoed joint is the servo's D gain (MuJoCo 2.2 has no
+// kv), which acts on the velocity error, zero along the reference: it is left
+// out (DESIGN.md §4 counted it as a passive load; that is wrong for a servo). It runs on a private copy of the robot's mjModel with
+// the constraint solver disabled (no contacts, no joint-limit forces, hence no
+// collision detection), shared by all clones. Joints of the model that are not
+// in robot.joints() stay at qpos0 with zero velocity and acceleration.
 #pragma once
 
 #include <memory>
@@ -24,9 +33,20 @@ class MujocoInverseDynamics : public InverseDynamics {
                           const Eigen::VectorXd& qdd) override;
   Eigen::MatrixXd MassMatrix(const Eigen::VectorXd& q) override;
   std::unique_ptr<InverseDynamics> Clone() const override;
+  // Same values as the default, faster: the qd columns reuse the position
+  // stage (mj_inverseSkip), so it costs n + 1 full mj_inverse calls plus n
+  // velocity-stage ones.
+  void ComputeWithDerivatives(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                              const Eigen::VectorXd& qdd, Eigen::VectorXd* tau,
+                              Eigen::MatrixXd* dtau_dq, Eigen::MatrixXd* dtau_dqd,
+                              double step = kDefaultDerivativeStep) override;
 
  private:
+  MujocoInverseDynamics(const RobotModel& robot, std::shared_ptr<const mjModel> model);
+  void SetState(const Eigen::VectorXd& q, const char* caller);
+
   const RobotModel& robot_;
+  std::shared_ptr<const mjModel> model_;  // constraint-free copy, shared by clones
   mjData* data_;
 };
 

@@ -41,6 +41,9 @@ struct JointInfo {
 
 enum class Side { kRight, kLeft };
 
+// The model every tool uses unless told otherwise, relative to the repo root.
+inline constexpr const char kDefaultModelPath[] = "models/hrp2_upper.xml";
+
 class RobotModel {
  public:
   // Loads an MJCF file. @throws ModelError naming `path` on any failure
@@ -68,16 +71,27 @@ class RobotModel {
   // Position of the hand's wrist point (the wrist pitch joint's origin) in
   // the chest frame (CHEST_LINK1 body frame), for joint angles q ordered as
   // joints(). [m]. Thread-safe (uses its own scratch data).
+  // @throws std::invalid_argument when q.size() != num_joints().
   Eigen::Vector3d HandPosition(Side side, const Eigen::VectorXd& q) const;
+  // d HandPosition(side, q) / dq, 3 x num_joints(), columns ordered as
+  // joints() [m/rad]. Exact (MuJoCo's mj_jacBody, chest-frame motion removed):
+  // columns of chest joints, head joints and the other arm are zero.
+  // Thread-safe. @throws std::invalid_argument when q.size() != num_joints().
+  Eigen::Matrix3Xd HandJacobian(Side side, const Eigen::VectorXd& q) const;
 
  private:
   struct ModelDeleter { void operator()(mjModel* m) const; };
-  RobotModel() = default;
+  class ScratchPool;  // mjData instances for const, thread-safe kinematics
+  RobotModel();
   void ReadJointTable();
+  void FindFrames();
 
   std::unique_ptr<mjModel, ModelDeleter> model_;
   std::string path_;
   std::vector<JointInfo> joints_;
+  int chest_body_ = -1;            // CHEST_LINK1
+  int wrist_body_[2] = {-1, -1};   // RARM_LINK5, LARM_LINK5 (wrist pitch)
+  std::unique_ptr<ScratchPool> scratch_;
 };
 
 }  // namespace odori

@@ -1,0 +1,146 @@
+#include "robot/mujoco_inverse_dynamics.h"
+
+#include <stdexcept>
+#include <string>
+
+#include <mujoco/mujoco.h>
+
+namespace odori {
+namespace {
+
+// A copy of the robot's model for free-space inverse dynamics: no constraint
+// solver (so no collision detection, contact or joint-limit forces) and no
+// sensors. Gravity and armature stay on. The damping of a servoed joint is
+// the servo's D gain, not friction: the servo acts on the velocity error
+// (sim/servo.h), which is zero along the reference, so it is no load on the
+// motor and is removed here (a 100 N m s/rad D term would otherwise put the
+// neck past its 9.6 N m effort at 0.1 rad/s).
+std::shared_ptr<const mjModel> MakeFreeSpaceModel(const RobotModel& robot) {
+  mjModel* copy = mj_copyModel(nullptr, robot.model());
+  if (copy == nullptr) throw std::runtime_error(robot.path() + ": mj_copyModel failed");
+  copy->opt.disableflags |= mjDSBL_CONSTRAINT | mjDSBL_CONTACT | mjDSBL_LIMIT | mjDSBL_SENSOR;
+  for (const JointInfo& joint : robot.joints()) {
+    if (joint.actuator_id >= 0 && joint.kp > 0.0) copy->dof_damping[joint.dof_adr] = 0.0;
+  }
+  return std::shared_ptr<const mjModel>(copy, [](const mjModel* m) { mj_deleteModel(const_cast<mjModel*>(m)); });
+}
+
+mjData* MakeDataOrThrow(const mjModel* m, const std::string& origin) {
+  mjData* d = mj_makeData(m);
+  if (d == nullptr) throw std::runtime_error(origin + ": mj_makeData failed");
+  return d;
+}
+
+}  // namespace
+
+MujocoInverseDynamics::MujocoInverseDynamics(const RobotModel& robot)
+    : MujocoInverseDynamics(robot, MakeFreeSpaceModel(robot)) {}
+
+MujocoInverseDynamics::MujocoInverseDynamics(const RobotModel& robot,
+                                             std::shared_ptr<const mjModel> model)
+    : robot_(robot), model_(std::move(model)), data_(MakeDataOrThrow(model_.get(), robot.path())) {}
+
+MujocoInverseDynamics::~MujocoInverseDynamics() { mj_deleteData(data_); }
+
+int MujocoInverseDynamics::num_joints() const { return robot_.num_joints(); }
+
+void MujocoInverseDynamics::SetState(const Eigen::VectorXd& q, const char* caller) {
+  const int n = robot_.num_joints();
+  if (q.size() != n) {
+    throw std::invalid_argument(robot_.path() + ": " + caller + ": q has " + std::to_string(q.size()) +
+                                " entries, the model has " + std::to_string(n) + " joints");
+  }
+  const mjModel* m = model_.get();
+  mju_copy(data_->qpos, m->qpos0, m->nq);
+  mju_zero(data_->qvel, m->nv);
+  mju_zero(data_->qacc, m->nv);
+  const auto& joints = robot_.joints();
+  for (int i = 0; i < n; ++i) data_->qpos[joints[i].qpos_adr] = q[i];
+}
+
+Eigen::VectorXd MujocoInverseDynamics::Compute(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                               const Eigen::VectorXd& qdd) {
+  const int n = robot_.num_joints();
+  if (qd.size() != n || qdd.size() != n) {
+    throw std::invalid_argument(robot_.path() + ": InverseDynamics::Compute: qd has " +
+                                std::to_string(qd.size()) + " and qdd " + std::to_string(qdd.size()) +
+                                " entries, the model has " + std::to_string(n) + " joints");
+  }
+  SetState(q, "InverseDynamics::Compute");
+  const auto& joints = robot_.joints();
+  for (int i = 0; i < n; ++i) {
+    data_->qvel[joints[i].dof_adr] = qd[i];
+    data_->qacc[joints[i].dof_adr] = qdd[i];
+  }
+
+  // thesis eq. (5.18): tau = M(q) qdd + c(q, qd) with rotor inertia Ia qdd in M;
+  // (the servo damping was removed from the model copy above)
+  mj_inverse(model_.get(), data_);
+  Eigen::VectorXd tau(n);
+  for (int i = 0; i < n; ++i) tau[i] = data_->qfrc_inverse[joints[i].dof_adr];
+  return tau;
+}
+
+Eigen::MatrixXd MujocoInverseDynamics::MassMatrix(const Eigen::VectorXd& q) {
+  SetState(q, "InverseDynamics::MassMatrix");
+  const mjModel* m = model_.get();
+
+  // composite rigid body inertia (mj_crb adds the armature), then dense form
+  mj_kinematics(m, data_);
+  mj_comPos(m, data_);
+  mj_crb(m, data_);
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> full(m->nv, m->nv);
+  mj_fullM(m, full.data(), data_->qM);
+
+  const auto& joints = robot_.joints();
+  const int n = robot_.num_joints();
+  Eigen::MatrixXd mass(n, n);
+  for (int r = 0; r < n; ++r) {
+    for (int c = 0; c < n; ++c) mass(r, c) = full(joints[r].dof_adr, joints[c].dof_adr);
+  }
+  return mass;
+}
+
+void MujocoInverseDynamics::ComputeWithDerivatives(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                                   const Eigen::VectorXd& qdd, Eigen::VectorXd* tau,
+                                                   Eigen::MatrixXd* dtau_dq, Eigen::MatrixXd* dtau_dqd,
+                                                   double step) {
+  const mjModel* m = model_.get();
+  const auto& joints = robot_.joints();
+  const int n = robot_.num_joints();
+  auto read_tau = [&](Eigen::VectorXd* out) {
+    for (int i = 0; i < n; ++i) (*out)[i] = data_->qfrc_inverse[joints[i].dof_adr];
+  };
+
+  // nominal torque; leaves the position stage of q in data_
+  *tau = Compute(q, qd, qdd);
+  dtau_dq->resize(n, n);
+  dtau_dqd->resize(n, n);
+  Eigen::VectorXd shifted(n);
+
+  // velocity columns: position-dependent quantities are unchanged
+  for (int i = 0; i < n; ++i) {
+    const int dof = joints[i].dof_adr;
+    data_->qvel[dof] = qd[i] + step;
+    mj_inverseSkip(m, data_, mjSTAGE_POS, 1);
+    read_tau(&shifted);
+    dtau_dqd->col(i) = (shifted - *tau) / step;
+    data_->qvel[dof] = qd[i];
+  }
+
+  // position columns: full inverse dynamics at each shifted angle
+  for (int i = 0; i < n; ++i) {
+    const int adr = joints[i].qpos_adr;
+    data_->qpos[adr] = q[i] + step;
+    mj_inverse(m, data_);
+    read_tau(&shifted);
+    dtau_dq->col(i) = (shifted - *tau) / step;
+    data_->qpos[adr] = q[i];
+  }
+}
+
+std::unique_ptr<InverseDynamics> MujocoInverseDynamics::Clone() const {
+  return std::unique_ptr<InverseDynamics>(new MujocoInverseDynamics(robot_, model_));
+}
+
+}  // namespace odori
