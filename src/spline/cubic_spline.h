@@ -5,6 +5,8 @@
 //   q(t)   = 1/6 [(1-u)^3 p_k + (3u^3-6u^2+4) p_{k+1} + (-3u^3+3u^2+3u+1) p_{k+2} + u^3 p_{k+3}]
 // q̇ = dq/du / T, q̈ = d2q/du2 / T^2. A spline of m control points has m-3 spans
 // and covers [t0, t0 + (m-3)T]; evaluating outside clamps to the end spans.
+// (Value, Velocity and Acceleration at t outside [t0, end] return the value
+// at the nearest end: t is clamped, see LocateSpan in spline/basis.h.)
 #pragma once
 
 #include <string>
@@ -18,6 +20,8 @@ class CubicSpline {
  public:
   CubicSpline() = default;
   // @pre knot_period_s > 0, control_points.rows() >= 4, one column per name.
+  // Throws std::invalid_argument naming the value when a precondition fails
+  // (also for a non-finite t0 or control point).
   CubicSpline(double t0_s, double knot_period_s, std::vector<std::string> joint_names,
               Eigen::MatrixXd control_points);
 
@@ -31,6 +35,7 @@ class CubicSpline {
   int num_spans() const { return num_control_points() - 3; }
   int num_joints() const { return static_cast<int>(control_points_.cols()); }
   double end_time_s() const { return t0_s_ + num_spans() * knot_period_s_; }
+  // Column of joint `name`, or -1 when the spline has no such joint.
   int JointIndex(const std::string& name) const;
 
   // Value [rad], velocity [rad/s] and acceleration [rad/s^2] of joint j at t.
