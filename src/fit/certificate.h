@@ -43,8 +43,15 @@ struct Certificate {
 };
 
 // Certifies `spline` against the limits in `limits` and the model's table.
-// Torque samples at `rate_hz` over [t0, end]. Joints of the spline missing
-// from the model are an error (std::invalid_argument naming the joint).
+// Every joint of the spline is certified (optimized or not). The checks are
+// always the exact ones, whatever limits.velocity_mode / torque_samples say
+// (those only choose what the optimizer enforces): velocity at the exact span
+// peaks, torque at every sample at `rate_hz` over [t0, end] with robot joints
+// missing from the spline held at 0. A disabled limit (nullopt) still reports
+// its peak and ratio against the unscaled model limit (acceleration: ratio
+// 0, there is no model limit), with enabled = false
+// and met = true. Joints of the spline missing from the model are an error
+// (std::invalid_argument naming the joint).
 Certificate CertifySpline(const CubicSpline& spline, const RobotModel& robot, InverseDynamics& dynamics,
                           const LimitOptions& limits, double rate_hz = 200.0);
 

@@ -46,6 +46,13 @@ struct FitStart {
 };
 
 // @pre reference sampled at 200 Hz; hands may be null (no hand term).
+// Hand term: sum over the samples in options.hand.intervals_s of
+// w |wrist(q) - target|^2 [m^2] (RobotModel::HandPosition, chain = that
+// arm's joints), next to sum |q - θ|^2 [rad^2] of thesis eq. (5.1).
+// Joints not optimized get the plain least-squares fit (no limits) and are
+// still certified. `infeasible` lists what alm could not meet on optimized
+// joints; the certificate is the verdict for every joint.
+// @throws std::invalid_argument naming the fit.* key for bad options.
 FitResult FitTrajectory(const JointTrajectory& reference, const HandTargets* hands,
                         const RobotModel& robot, InverseDynamics& dynamics,
                         const FitOptions& options, const FitStart* start = nullptr);

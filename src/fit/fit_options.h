@@ -3,6 +3,7 @@
 // that limit.
 #pragma once
 
+#include <algorithm>
 #include <optional>
 #include <string>
 #include <utility>
@@ -25,7 +26,26 @@ struct LimitOptions {
   // torque: |τ| <= scale * model effort limit, τ = ID(q, q̇, q̈) all joints coupled
   std::optional<double> torque_scale = 1.0;
   TorqueSamples torque_samples = TorqueSamples::kAll;
+  // servo tracking: HRP-2's PD servo delivers a torque tau only with a
+  // tracking error of about tau / kp, so a joint whose kp x stop threshold is
+  // below its effort trips the stop at certified torques (the shoulder yaw:
+  // 430 N m/rad x 0.064 rad = 27.6 N m < 48.7 N m). Per model joint (robot
+  // order), a cap on the torque limit [N m]; empty or +inf = no cap. The
+  // pipeline fills it from fit.limits.torque.servo_error_fraction.
+  std::vector<double> torque_cap_nm;
+  // fit.limits.torque.servo_error_fraction: cap = fraction x kp x the replay's
+  // stop threshold, so the servo tracks the torque within that share of its
+  // threshold; nullopt = no cap (the thesis's effort-only force limit).
+  std::optional<double> servo_error_fraction;
 };
+
+// The torque limit imposed on model joint `robot_index` with effort limit
+// `effort` [N m]: scale x effort, capped by torque_cap_nm. @pre torque_scale set.
+inline double TorqueLimit(const LimitOptions& limits, int robot_index, double effort) {
+  const double scaled = *limits.torque_scale * effort;
+  if (robot_index < 0 || robot_index >= static_cast<int>(limits.torque_cap_nm.size())) return scaled;
+  return std::min(scaled, limits.torque_cap_nm[robot_index]);
+}
 
 struct HandOptions {
   double weight = 5.0;                                 // w of thesis eq. (5.2)
@@ -48,6 +68,10 @@ struct FitOptions {
   ThesisOptions thesis;
   int max_outer_iterations = 30;     // augmented Lagrangian outer loop
   double constraint_tolerance = 1e-9;  // relative: peak/limit <= 1 + tol
+  // alm aims at (1 - limit_margin) x every velocity, acceleration and torque
+  // limit and at the angle bounds moved inside by 0.1 x limit_margin x range,
+  // so an iterate within that accuracy already meets the limits themselves.
+  double limit_margin = 1e-4;
   int num_threads = 2;
 };
 

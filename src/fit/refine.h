@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "fit/detectors.h"
 #include "fit/fit.h"
 
 namespace odori {
@@ -24,6 +25,10 @@ struct RefineWindow {
   double end_s = 0.0;
   int free_control_points = 0;
   std::string cause;  // "error", "density" or "error+density"
+  // the freed control points of the refined spline, inclusive (start_s/end_s
+  // are their support, clamped to the spline: t0 + (first-3)T .. t0 + (last+1)T)
+  int first_control_point = 0;
+  int last_control_point = -1;
 };
 
 struct RefineLevel {
@@ -34,6 +39,11 @@ struct RefineLevel {
   double rms_error_before_rad = 0.0, max_error_before_rad = 0.0;
   double rms_error_after_rad = 0.0, max_error_after_rad = 0.0;
   double time_s = 0.0;           // wall time of this level
+  // false when the re-optimized spline was rejected (a limit the level-start
+  // spline met was broken, or the RMS error rose) and the level kept the
+  // subdivided spline unchanged; `note` says why.
+  bool accepted = true;
+  std::string note;
 };
 
 struct RefineResult {
@@ -43,8 +53,44 @@ struct RefineResult {
 
 // Refines `base` (the level-0 fit of `reference`). Every limit of `options`
 // is enforced on every span the freed control points touch.
+//
+// Level L = 1 .. refine.levels: flag intervals (error detector on the current
+// spline, plus density intervals of level >= L from the raw reference at the
+// base knot period), subdivide the current spline exactly (T -> T/2), free the
+// control points whose support covers a flagged interval (RefineWindows), and
+// re-fit with FitTrajectory(..., &start). Stops early when nothing is flagged.
+// A level whose result breaks a limit the previous spline met, or raises the
+// RMS error, is rejected (the subdivided spline, the same curve, is kept), so
+// refinement never loses a certified limit and never raises the RMS error.
+// solver `none` is returned unrefined.
+// @throws std::invalid_argument for refine.levels < 0, error_threshold_rad <= 0
+// or min_window_control_points < 1, naming the config key.
 RefineResult Refine(const JointTrajectory& reference, const HandTargets* hands, const RobotModel& robot,
                     InverseDynamics& dynamics, const FitOptions& options, const RefineOptions& refine,
                     const FitResult& base);
+
+// Windows of free control points on the refined spline `fine` (period T',
+// m' control points) for flagged intervals: control point i is freed when its
+// support [t0 + (i-3)T', t0 + (i+1)T'] overlaps a flagged interval of its
+// joint (spans floor((a-t0)/T') .. floor((b-t0)/T'), their points k .. k+3).
+// Each window is widened symmetrically to at least min_window_control_points
+// (thesis 5.6), to the whole tied group when it reaches one of the first or
+// last three control points, and overlapping or adjacent windows of a joint
+// merge. Windows are ordered by joint (as in `fine`), then by time.
+std::vector<RefineWindow> MapWindows(const std::vector<JointInterval>& errors,
+                                     const std::vector<JointInterval>& density, const CubicSpline& fine,
+                                     int min_window_control_points);
+
+// The largest step alpha in [0, 1] (bisection to 2^-12) from `base`, which
+// meets the limits its certificate says it meets, towards `refit`, such that
+// the blend base + alpha (refit - base) of control points breaks none of them.
+// Angle, velocity and acceleration limits are convex in the control points,
+// so their feasible steps form an interval from 0; torque is checked by the
+// same certificate at each step, and the blend's certificate is returned with
+// it. The squared error is convex too: blending towards a refit that lowered
+// it lowers it. Returns 0 (blend = base) when no step is feasible.
+double FeasibleBlendStep(const CubicSpline& base, const Certificate& base_certificate, const CubicSpline& refit,
+                         const RobotModel& robot, InverseDynamics& dynamics, const LimitOptions& limits,
+                         double rate_hz, CubicSpline* blend, Certificate* blend_certificate);
 
 }  // namespace odori

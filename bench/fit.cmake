@@ -1,0 +1,5 @@
+# Fit speed (issue 4): the CMU salsa clips and a 60 s loop of the lead clip,
+# velocity 0.8 and torque 1.0 on all arm joints, solver alm against thesis.
+if(TARGET odori_fit AND TARGET odori_motion)
+  odori_add_bench(fit_bench ${CMAKE_CURRENT_SOURCE_DIR}/fit_bench.cc odori::fit odori::motion odori::robot)
+endif()

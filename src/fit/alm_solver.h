@@ -1,0 +1,63 @@
+// The augmented Lagrangian fit (solver `alm`, DESIGN.md §4), private to fit/.
+//
+// Unknowns are the tied control points of ProblemLayout. The objective is the
+// thesis objective (5.1) over every reference sample plus, on the configured
+// intervals, the hand term (5.2) as w |FK(q) - Pos|^2. Every limit is an
+// inequality g(x) <= 0 in one outer augmented Lagrangian loop, as residuals
+// sqrt(mu) max(0, g + lambda/mu) of an unconstrained Ceres problem: angle
+// (bounds on the unknowns, exact for the curve by the convex hull property;
+// g in rad), velocity, acceleration and torque (g normalized by the limit).
+// The angle bounds are NOT Ceres parameter bounds: with active bounds Ceres
+// 2.1 stopped at non-optimal points here (interior gradient 5.8 at
+// "convergence", unchanged by re-solving with the active set fixed).
+// To reach peak/limit <= 1 exactly, the loop aims at (1 - m) x limit, m =
+// FitOptions::limit_margin (bounds: moved inside by 0.1 m x range) and stops
+// only when every enforced peak is <= the limit itself and the multipliers are
+// complementary. After each solve the gradient of the
+// inner problem is checked (first-order optimality) and reported when large.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "fit/fit_options.h"
+#include "fit/problem_layout.h"
+#include "motion/joint_trajectory.h"
+#include "robot/inverse_dynamics.h"
+#include "robot/robot_model.h"
+
+namespace odori::fit_internal {
+
+inline constexpr double kTorqueScreenRatio = 0.7;  // torque samples below this x limit are screened out
+inline constexpr double kKktTolerance = 1e-6;     // inner gradient (inf-norm) accepted as optimal
+
+struct AlmInput {
+  const JointTrajectory* reference = nullptr;
+  const HandTargets* hands = nullptr;  // may be null
+  const RobotModel* robot = nullptr;
+  InverseDynamics* dynamics = nullptr;
+  const FitOptions* options = nullptr;
+  // false: only the angle bounds (an unconstrained fit within the range).
+  bool enforce_limits = true;
+};
+
+struct AlmOutput {
+  std::vector<double> x;  // unknowns of the layout
+  int outer_iterations = 0;
+  int inner_iterations = 0;
+  bool converged = false;
+  std::string message;
+  std::vector<std::string> infeasible;  // "infeasible: <joint> at t=<t> s: ..."
+};
+
+// @pre layout.start spans the reference; joints of the layout are the
+// reference's joints (by name) and exist in the robot.
+AlmOutput SolveAlm(const AlmInput& input, const ProblemLayout& layout, std::vector<double> x0);
+
+// Unconstrained least squares of thesis eq. (5.1) for joint j alone (closed
+// form, sparse normal equations): the unknowns of joint j in layout order.
+// Joints without reference data keep their start values.
+void FitJointLeastSquares(const JointTrajectory& reference, const ProblemLayout& layout, int joint,
+                          std::vector<double>* x);
+
+}  // namespace odori::fit_internal

@@ -1,0 +1,97 @@
+#include "fit/certificate.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "fit_test_util.h"
+#include "robot/mujoco_inverse_dynamics.h"
+
+namespace odori {
+namespace {
+
+using fit_test::Hrp2;
+using testing::HasSubstr;
+
+constexpr double kRatioTolerance = 1e-9;
+
+// A spline of one joint: constant `base` with control point i set to `bump`.
+CubicSpline OneJoint(const std::string& name, double base, int i, double bump, int m = 12) {
+  Eigen::MatrixXd cp = Eigen::MatrixXd::Constant(m, 1, base);
+  cp(i, 0) = bump;
+  return CubicSpline(0.0, 0.2, {name}, cp);
+}
+
+TEST(CertifySplineTest, ConstantPoseInsideEverythingPasses) {
+  MujocoInverseDynamics dyn(Hrp2());
+  const Certificate cert = CertifySpline(OneJoint("RARM_JOINT3", -1.0, 5, -1.0), Hrp2(), dyn, LimitOptions{});
+  ASSERT_EQ(cert.joints.size(), 1u);
+  EXPECT_TRUE(cert.all_met);
+  EXPECT_TRUE(cert.violations.empty());
+  EXPECT_NEAR(cert.joints[0].velocity.peak, 0.0, kRatioTolerance);
+  EXPECT_GT(cert.joints[0].angle_margin_rad, 1.0);
+}
+
+TEST(CertifySplineTest, VelocityViolationNamesJointTimeAndRatio) {
+  MujocoInverseDynamics dyn(Hrp2());
+  // control point 5 moved by d: on span 3 it is the third control point, so
+  // q̇ = d/T (-3u^2 + 2u + 1)/2 with its vertex at u = 1/3: peak 2|d|/(3T) at
+  // t = (3 + 1/3) T (span 4 has the mirror peak later; the first one wins)
+  const double d = -1.0, period = 0.2;
+  const CubicSpline s = OneJoint("RARM_JOINT3", -1.0, 5, -1.0 + d);
+  LimitOptions limits;
+  limits.velocity_scale = 0.5;
+  limits.torque_scale.reset();
+  const Certificate cert = CertifySpline(s, Hrp2(), dyn, limits);
+  const JointCertificate& jc = cert.joints[0];
+  const double limit = 0.5 * Hrp2().Joint("RARM_JOINT3").velocity_limit;
+  EXPECT_NEAR(jc.velocity.peak, 2.0 * std::abs(d) / (3.0 * period), 1e-12);
+  EXPECT_NEAR(jc.velocity.limit, limit, 1e-12);
+  EXPECT_NEAR(jc.velocity.ratio, 2.0 * std::abs(d) / (3.0 * period) / limit, 1e-12);
+  EXPECT_NEAR(jc.velocity.time_s, (3.0 + 1.0 / 3.0) * period, 1e-12);
+  EXPECT_FALSE(jc.velocity.met);
+  EXPECT_FALSE(cert.all_met);
+  ASSERT_EQ(cert.violations.size(), 1u);
+  EXPECT_THAT(cert.violations[0], HasSubstr("RARM_JOINT3 velocity"));
+  EXPECT_THAT(cert.violations[0], HasSubstr("at t=0.667 s"));
+}
+
+TEST(CertifySplineTest, AngleOutsideTheBufferedRangeIsReported) {
+  MujocoInverseDynamics dyn(Hrp2());
+  const JointInfo& info = Hrp2().Joint("RARM_JOINT3");
+  // all control points at the model's upper limit: inside the range, outside the buffer
+  const CubicSpline s = OneJoint("RARM_JOINT3", info.range_upper, 5, info.range_upper);
+  LimitOptions limits;
+  const Certificate cert = CertifySpline(s, Hrp2(), dyn, limits);
+  const JointCertificate& jc = cert.joints[0];
+  EXPECT_FALSE(jc.angle.met);
+  EXPECT_NEAR(jc.angle_margin_rad, 0.0, 1e-12);
+  const double half = 0.5 * (info.range() - 2 * *limits.angle_buffer_rad);
+  EXPECT_NEAR(jc.angle.ratio, (half + *limits.angle_buffer_rad) / half, 1e-12);
+  EXPECT_THAT(cert.violations[0], HasSubstr("RARM_JOINT3 angle"));
+}
+
+TEST(CertifySplineTest, TorqueIsInverseDynamicsAtEverySample) {
+  MujocoInverseDynamics dyn(Hrp2());
+  // the shoulder held forward: gravity torque on RARM_JOINT0, above a tiny limit
+  const CubicSpline s = OneJoint("RARM_JOINT0", -1.5, 5, -1.5);
+  LimitOptions limits;
+  limits.torque_scale = 0.001;
+  const Certificate cert = CertifySpline(s, Hrp2(), dyn, limits);
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(Hrp2().num_joints());
+  q[Hrp2().JointIndex("RARM_JOINT0")] = -1.5;
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(q.size());
+  const double expected = std::abs(dyn.Compute(q, zero, zero)[Hrp2().JointIndex("RARM_JOINT0")]);
+  EXPECT_NEAR(cert.joints[0].torque.peak, expected, 1e-9);
+  EXPECT_NEAR(cert.joints[0].torque.limit, 0.001 * Hrp2().Joint("RARM_JOINT0").effort_limit, 1e-12);
+  EXPECT_FALSE(cert.joints[0].torque.met);
+  EXPECT_THAT(cert.violations.back(), HasSubstr("RARM_JOINT0 torque"));
+}
+
+TEST(CertifySplineTest, UnknownJointIsAnError) {
+  MujocoInverseDynamics dyn(Hrp2());
+  EXPECT_THAT([&] { CertifySpline(OneJoint("NOT_A_JOINT", 0.0, 5, 0.0), Hrp2(), dyn, LimitOptions{}); },
+              testing::ThrowsMessage<std::invalid_argument>(HasSubstr("NOT_A_JOINT")));
+}
+
+}  // namespace
+}  // namespace odori

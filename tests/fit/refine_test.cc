@@ -1,0 +1,244 @@
+#include "fit/refine.h"
+
+#include <cmath>
+#include <random>
+#include <stdexcept>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "robot/mujoco_inverse_dynamics.h"
+#include "spline/subdivide.h"
+
+namespace odori {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
+
+constexpr double kRateHz = 200.0;
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kRmsSlack = 0.0;  // the RMS error may not rise at all
+
+// ---- window mapping (no fit) ----
+
+CubicSpline FineSpline(int m) {
+  return CubicSpline(0.0, 0.1, {"A", "B"}, Eigen::MatrixXd::Zero(m, 2));
+}
+
+TEST(MapWindowsTest, SupportOfTheIntervalIsFreed) {
+  const CubicSpline fine = FineSpline(40);  // spans 0..36, [0, 3.7] s
+  // [1.05, 1.25] s lies in spans 10..12: control points 10..15
+  const std::vector<RefineWindow> w = MapWindows({{"A", 1.05, 1.25, 0}}, {}, fine, 6);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_EQ(w[0].joint, "A");
+  EXPECT_EQ(w[0].first_control_point, 10);
+  EXPECT_EQ(w[0].last_control_point, 15);
+  EXPECT_EQ(w[0].free_control_points, 6);
+  EXPECT_EQ(w[0].cause, "error");
+  EXPECT_NEAR(w[0].start_s, 0.7, 1e-12);
+  EXPECT_NEAR(w[0].end_s, 1.6, 1e-12);
+}
+
+TEST(MapWindowsTest, WidenMergeAndTie) {
+  const CubicSpline fine = FineSpline(40);
+  // a one-frame interval in span 20 (points 20..23) widens to 6: 19..24
+  std::vector<RefineWindow> w = MapWindows({{"B", 2.02, 2.02, 0}}, {}, fine, 6);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_EQ(w[0].first_control_point, 19);
+  EXPECT_EQ(w[0].last_control_point, 24);
+  // an error and a density interval that overlap merge, cause names both
+  w = MapWindows({{"B", 2.02, 2.02, 0}}, {{"B", 2.3, 2.5, 1}}, fine, 6);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_EQ(w[0].first_control_point, 19);
+  EXPECT_EQ(w[0].last_control_point, 28);
+  EXPECT_EQ(w[0].cause, "error+density");
+  // far apart: two windows, by time
+  w = MapWindows({{"A", 3.0, 3.1, 0}, {"A", 0.6, 0.7, 0}}, {}, fine, 6);
+  ASSERT_EQ(w.size(), 2u);
+  EXPECT_LT(w[0].last_control_point, w[1].first_control_point);
+  // reaching into the tied start or end group frees the whole group
+  w = MapWindows({{"A", 0.0, 0.05, 0}, {"A", 3.65, 3.7, 0}}, {}, fine, 6);
+  ASSERT_EQ(w.size(), 2u);
+  EXPECT_EQ(w[0].first_control_point, 0);
+  EXPECT_EQ(w[1].last_control_point, 39);
+  EXPECT_NEAR(w[0].start_s, 0.0, 1e-12);
+  EXPECT_NEAR(w[1].end_s, fine.end_time_s(), 1e-12);
+}
+
+// ---- refinement with the real fit on HRP-2 ----
+
+class RefineTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    robot_ = new RobotModel(RobotModel::Load(kDefaultModelPath));
+    dynamics_ = new MujocoInverseDynamics(*robot_);
+  }
+  static void TearDownTestSuite() {
+    delete dynamics_;
+    delete robot_;
+  }
+  // A slow motion of three right-arm joints, at rest at both ends, with a
+  // fast burst (3.5 - 5 Hz) that a 0.2 s spline cannot follow; seeded.
+  static JointTrajectory Motion(unsigned seed, double seconds) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    JointTrajectory ref;
+    ref.joint_names = {"RARM_JOINT0", "RARM_JOINT1", "RARM_JOINT3"};
+    const double center[3] = {-0.6, -0.5, -1.0};
+    const int n = static_cast<int>(seconds * kRateHz) + 1;
+    ref.angles.resize(n, 3);
+    for (int j = 0; j < 3; ++j) {
+      const double f_slow = 0.3 + 0.3 * u(rng), a_slow = 0.2 + 0.2 * u(rng), phase = 2 * kPi * u(rng);
+      const double f_fast = 3.5 + 1.5 * u(rng), a_fast = 0.05 * (1 + u(rng));
+      const double burst_mid = 0.3 * seconds + 0.4 * seconds * u(rng);
+      for (int i = 0; i < n; ++i) {
+        const double t = i / kRateHz;
+        const double envelope = std::exp(-std::pow((t - burst_mid) / 0.35, 2));
+        const double ramp = 0.5 * (1 - std::cos(2 * kPi * t / seconds));
+        ref.angles(i, j) = center[j] + ramp * a_slow * std::sin(2 * kPi * f_slow * t + phase) +
+                           a_fast * envelope * std::sin(2 * kPi * f_fast * t);
+      }
+    }
+    return ref;
+  }
+  static FitOptions Options() {
+    FitOptions options;
+    // tight: both limits are active in the base fit and after refinement
+    options.limits.velocity_scale = 0.3;
+    options.limits.torque_scale = 0.3;
+    return options;
+  }
+  static RobotModel* robot_;
+  static MujocoInverseDynamics* dynamics_;
+};
+RobotModel* RefineTest::robot_ = nullptr;
+MujocoInverseDynamics* RefineTest::dynamics_ = nullptr;
+
+TEST_F(RefineTest, NeverBreaksALimitAndNeverRaisesTheError) {
+  for (unsigned seed = 1; seed <= 2; ++seed) {
+    const JointTrajectory ref = Motion(seed, 2.0);
+    const FitOptions options = Options();
+    const FitResult base = FitTrajectory(ref, nullptr, *robot_, *dynamics_, options);
+    ASSERT_TRUE(base.certificate.all_met) << "seed " << seed << ": " << ::testing::PrintToString(base.infeasible);
+    const RefineResult refined = Refine(ref, nullptr, *robot_, *dynamics_, options, RefineOptions(), base);
+    ASSERT_FALSE(refined.levels.empty()) << "seed " << seed;
+    // the limits were tight: some peak of the base fit sits at its limit
+    double top_ratio = 0.0;
+    for (const JointCertificate& c : base.certificate.joints) {
+      top_ratio = std::max({top_ratio, c.velocity.ratio, c.torque.ratio});
+    }
+    EXPECT_GT(top_ratio, 0.99);
+    EXPECT_TRUE(refined.fit.certificate.all_met)
+        << "seed " << seed << ": " << ::testing::PrintToString(refined.fit.certificate.violations);
+    double rms = base.stats.rms_error_rad;
+    for (const RefineLevel& level : refined.levels) {
+      EXPECT_FALSE(level.windows.empty());
+      EXPECT_LE(level.rms_error_after_rad, level.rms_error_before_rad + kRmsSlack);
+      EXPECT_NEAR(level.rms_error_before_rad, rms, 1e-9);  // subdivision leaves the curve alone
+      rms = level.rms_error_after_rad;
+      std::printf("seed %u level %d: %zu windows, %d free, rms %.5f -> %.5f, max %.5f -> %.5f, %s %s\n", seed,
+                  level.level, level.windows.size(), level.free_control_points, level.rms_error_before_rad,
+                  level.rms_error_after_rad, level.max_error_before_rad, level.max_error_after_rad,
+                  level.accepted ? "accepted" : "rejected", level.note.c_str());
+    }
+    EXPECT_NEAR(refined.fit.spline.knot_period_s(), 0.2 / std::pow(2.0, refined.levels.size()), 1e-15);
+    EXPECT_LT(rms, base.stats.rms_error_rad);  // the burst is followed better
+  }
+}
+
+TEST_F(RefineTest, ControlPointsOutsideTheWindowsAreBitIdentical) {
+  const JointTrajectory ref = Motion(7, 2.0);
+  FitOptions options = Options();
+  options.limits.torque_scale.reset();  // velocity only: a level the fit can improve
+  const FitResult base = FitTrajectory(ref, nullptr, *robot_, *dynamics_, options);
+  RefineOptions one_level;
+  one_level.levels = 1;
+  const RefineResult refined = Refine(ref, nullptr, *robot_, *dynamics_, options, one_level, base);
+  ASSERT_EQ(refined.levels.size(), 1u);
+  ASSERT_TRUE(refined.levels[0].accepted) << refined.levels[0].note;
+  const CubicSpline subdivided = Subdivide(base.spline);
+  const Eigen::MatrixXd& p = refined.fit.spline.control_points();
+  ASSERT_EQ(p.rows(), subdivided.num_control_points());
+  int outside = 0, moved_inside = 0;
+  for (int j = 0; j < p.cols(); ++j) {
+    for (int i = 0; i < p.rows(); ++i) {
+      bool in_window = false;
+      for (const RefineWindow& w : refined.levels[0].windows) {
+        in_window |= w.joint == subdivided.joint_names()[j] && i >= w.first_control_point && i <= w.last_control_point;
+      }
+      if (in_window) {
+        moved_inside += p(i, j) != subdivided.control_points()(i, j);
+      } else {
+        ++outside;
+        EXPECT_EQ(p(i, j), subdivided.control_points()(i, j)) << "joint " << j << " point " << i;
+      }
+    }
+  }
+  EXPECT_GT(outside, 0);
+  EXPECT_GT(moved_inside, 0);
+}
+
+TEST_F(RefineTest, NothingFlaggedLeavesTheFitAlone) {
+  // a slow motion from rest to rest, fitted within thErr everywhere, no density
+  JointTrajectory ref;
+  ref.joint_names = {"RARM_JOINT3"};
+  ref.angles.resize(401, 1);
+  for (int i = 0; i < 401; ++i) ref.angles(i, 0) = -1.0 + 0.1 * (1 - std::cos(kPi * i / 200.0));
+  const FitOptions options = Options();
+  const FitResult base = FitTrajectory(ref, nullptr, *robot_, *dynamics_, options);
+  const RefineResult refined = Refine(ref, nullptr, *robot_, *dynamics_, options, RefineOptions(), base);
+  EXPECT_TRUE(refined.levels.empty());
+  EXPECT_EQ(refined.fit.spline.knot_period_s(), base.spline.knot_period_s());
+  EXPECT_TRUE(refined.fit.spline.control_points() == base.spline.control_points());
+}
+
+TEST_F(RefineTest, BlendStepRecoversTheLimitARefitBroke) {
+  // base: the certified fit of a slow motion; refit: the same spline with a
+  // control point pushed so far that its velocity breaks the limit
+  const JointTrajectory ref = Motion(7, 3.0);
+  FitOptions options = Options();
+  options.limits.torque_scale.reset();
+  const FitResult base = FitTrajectory(ref, nullptr, *robot_, *dynamics_, options);
+  ASSERT_TRUE(base.certificate.all_met);
+  CubicSpline refit = base.spline;
+  const int k = refit.num_control_points() / 2;
+  refit.mutable_control_points()(k, 0) += 0.5;  // [rad] over one 0.2 s span
+  const Certificate broken = CertifySpline(refit, *robot_, *dynamics_, options.limits, kRateHz);
+  ASSERT_FALSE(broken.all_met);
+
+  CubicSpline blend;
+  Certificate certificate;
+  const double alpha = FeasibleBlendStep(base.spline, base.certificate, refit, *robot_, *dynamics_, options.limits,
+                                         kRateHz, &blend, &certificate);
+  EXPECT_GT(alpha, 0.0);
+  EXPECT_LT(alpha, 1.0);
+  EXPECT_TRUE(certificate.all_met);
+  // the certificate returned is the blend's own
+  EXPECT_TRUE(CertifySpline(blend, *robot_, *dynamics_, options.limits, kRateHz).all_met);
+  EXPECT_NEAR(blend.control_points()(k, 0), base.spline.control_points()(k, 0) + alpha * 0.5, 1e-12);
+  // one bisection step further would break the velocity limit: the step is the largest
+  CubicSpline further = base.spline;
+  further.mutable_control_points()(k, 0) += std::min(1.0, alpha + 2.0 / 4096) * 0.5;
+  EXPECT_FALSE(CertifySpline(further, *robot_, *dynamics_, options.limits, kRateHz).all_met);
+}
+
+TEST_F(RefineTest, RejectsBadOptions) {
+  const JointTrajectory ref = Motion(1, 1.0);
+  const FitResult base;
+  RefineOptions bad;
+  bad.levels = -1;
+  EXPECT_THAT([&] { Refine(ref, nullptr, *robot_, *dynamics_, Options(), bad, base); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("refine.levels = -1 must be >= 0")));
+  bad = RefineOptions();
+  bad.error_threshold_rad = -0.1;
+  EXPECT_THAT([&] { Refine(ref, nullptr, *robot_, *dynamics_, Options(), bad, base); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("refine.error_threshold_rad = -0.1 must be > 0")));
+  bad = RefineOptions();
+  bad.min_window_control_points = 0;
+  EXPECT_THAT([&] { Refine(ref, nullptr, *robot_, *dynamics_, Options(), bad, base); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("refine.min_window_control_points = 0 must be >= 1")));
+}
+
+}  // namespace
+}  // namespace odori
