@@ -2,20 +2,31 @@
 // renderer) to PNG frames, video.mp4 and contact_sheet.png.
 #pragma once
 
+#include <Eigen/Core>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
-
 namespace odori {
 
-// Rendering failed (no OSMesa, ffmpeg failing, unknown camera). Exit 3 (or 2
-// for an unknown camera, which is bad config); no half-written video is left.
+// Rendering failed (no OSMesa, ffmpeg failing, unknown camera). kind() says
+// which exit status applies; no half-written video is left.
+enum class RenderErrorKind {
+  kInternal,  // the machine cannot render or encode (OSMesa, ffmpeg, disk): exit 3
+  kBadInput,  // the config or the input is wrong (camera, size, shapes): exit 2
+};
+
 class RenderError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  using std::runtime_error::runtime_error;  // kInternal
+  RenderError(RenderErrorKind kind, const std::string& message) : std::runtime_error(message), kind_(kind) {}
+  RenderErrorKind kind() const { return kind_; }
+  // The CLI's exit status for this error (DESIGN.md §3): 2 bad input, 3 internal.
+  int exit_status() const { return kind_ == RenderErrorKind::kBadInput ? 2 : 3; }
+
+ private:
+  RenderErrorKind kind_ = RenderErrorKind::kInternal;
 };
 
 struct RenderOptions {
@@ -27,16 +38,30 @@ struct RenderOptions {
   bool write_frames = true;      // frames/000000.png ...
   bool write_video = true;       // video.mp4 (H.264, yuv420p)
   double max_duration_s = -1.0;  // render only the first seconds; < 0 = all
+  // Added by render/: speed and encoding settings (render/README.md).
+  bool write_contact_sheet = true;  // contact_sheet.png, a grid of evenly spaced frames
+  int offscreen_samples = 0;        // multisampling of the off-screen buffer (MuJoCo default 4)
+  int shadow_size = 1024;           // shadow map size [px] (MuJoCo default 4096)
+  // Off by default for speed (render/README.md has the measurements): on
+  // llvmpipe shadows cost about +20 ms of CPU per 640x480 frame, the floor's
+  // reflection about +6 ms.
+  bool shadows = false;      // shadow-casting lights of the scene
+  bool reflections = false;  // reflective materials (the stage floor)
+  int threads = 2;           // render contexts at most (one per 30 frames), each draws every threads-th frame
+  std::string ffmpeg_program = "ffmpeg";  // looked up on PATH unless it has a '/'
+  std::string x264_preset = "veryfast";   // libx264 speed/size trade-off
+  int x264_crf = 20;                      // libx264 constant quality (0 lossless .. 51)
+  int png_compression = 1;                // zlib level of the frame PNGs (0..9)
 };
 
 struct RenderInput {
-  std::string scene_path;                // scenes/stage.xml (includes the model)
+  std::string scene_path;  // scenes/stage.xml (includes the model)
   std::string clip_name;
   std::string verdict;                   // "pass" / "fail"
   std::vector<std::string> joint_names;  // columns of the matrices below
   Eigen::VectorXd time_s;                // control samples [s]
   Eigen::MatrixXd actual;                // simulated joint angles [rad]
-  Eigen::MatrixXd commanded;             // the reference (ghost) [rad]
+  Eigen::MatrixXd commanded;             // the reference (ghost) [rad]; empty = no ghost
   std::optional<double> stop_time_s;     // servo stop, if any
   std::string stop_joint;
   // optional human skeleton: per sample, segment endpoints in the world [m]
@@ -45,11 +70,19 @@ struct RenderInput {
 
 struct RenderStats {
   int frames = 0;
-  double seconds = 0.0;           // wall time
+  double seconds = 0.0;  // wall time
   double frames_per_second = 0.0;
+  int threads = 0;  // render threads used
 };
 
-// Writes into out_dir (which must exist). @throws RenderError.
+// Draws each frame at t = t0 + k / fps (t0 = input.time_s(0)) up to the last
+// sample, or, after a servo stop, up to stop_time_s + 1 s (the pose at the stop held),
+// then writes into out_dir (which must exist): frames/000000.png ... (the
+// folder is replaced as a whole), video.mp4 and contact_sheet.png. Each file
+// appears only when complete (temporary names, then rename). Deterministic:
+// the same input and options give byte-identical PNGs, whatever `threads`.
+// @throws RenderError (kind() says bad input or internal); nothing partial is
+// left behind.
 RenderStats RenderReplay(const RenderInput& input, const RenderOptions& options, const std::string& out_dir);
 
 }  // namespace odori
