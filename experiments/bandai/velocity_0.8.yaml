@@ -1,0 +1,18 @@
+# The key thesis experiments on a second dialect: the Bandai Namco short dance
+# (dataset 1, 30 fps, centimetres, 6 channels per joint; CC BY-NC 4.0). The
+# clip is 63 s; the dancer stands still for the first 9 s, so 20 s from
+# 9 s are used (--quick: 9-13 s).
+name: bandai_velocity_0.8
+description: >-
+  Thesis fig. 6.3 at 0.8x on the Bandai dance: single-level B-spline, angle limit on, no force limit; odori's exact velocity bound keeps limits.*.velocity <= 1 where the thesis allowed 1.25x.
+expect: pass
+motion:
+  source: ../../../shared/mocap/bandai1_dance-short_normal_001.bvh
+  trim_start_s: 9.0
+  duration_s: 20
+fit:
+  limits:
+    velocity: {scale: 0.8}
+    torque: {scale: null}
+refine:
+  levels: 0

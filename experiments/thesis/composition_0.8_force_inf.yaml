@@ -1,0 +1,22 @@
+# Thesis ch. 6 on the real CMU salsa clip (lead dancer, 120 fps, 14.1 s).
+# The first ~4 frames ramp in from an unrelated pose, so the lead-in is trimmed.
+name: thesis_composition_0.8_force_inf
+description: >-
+  Thesis fig. 6.7 (left): angle limit and velocity limit 0.8x with no force limit. The thesis notes
+  that the velocity limit alone can raise the force (middle of its force trajectory) and that
+  limiting velocity and force together was 'yet to be found'. odori's angle limit is the 5 deg
+  buffer, not the thesis's 80% of range. Expected fail, measured on the full clip (odori run
+  --no-render): every imposed limit is certified, but near t = 1.88 s the right wrist hits the
+  waist (contact BODY-RARM_LINK5, then RARM_LINK4 and LARM_LINK4) and the blocked RARM_JOINT2 trips
+  the 2%-of-range stop at about 1.9 s: the fit has no self-collision constraint, and the dancer's
+  hands pass where HRP-2's wide waist is.
+expect: fail
+motion:
+  source: ../../../shared/mocap/cmu_60_12_salsa_lead.bvh
+  trim_start_s: 0.05
+fit:
+  limits:
+    velocity: {scale: 0.8}
+    torque: {scale: null}
+refine:
+  levels: 0

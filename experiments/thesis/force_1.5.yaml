@@ -1,0 +1,15 @@
+# Thesis ch. 6 on the real CMU salsa clip (lead dancer, 120 fps, 14.1 s).
+# The first ~4 frames ramp in from an unrelated pose, so the lead-in is trimmed.
+name: thesis_force_1.5
+description: >-
+  Thesis fig. 6.6: force limit 1.5x the effort limit, angle limit on, no velocity limit. The thesis's iterative per-joint search met it only 'almost' (instantaneous force above the limit); odori limits tau = mj_inverse at every 200 Hz sample, all joints coupled, and certifies limits.*.torque <= 1. Expected fail: a reference torque of up to 1.5x the effort limit cannot be delivered by servos clamped at 1.0x, and there is no velocity limit, so the replay stops.
+expect: fail
+motion:
+  source: ../../../shared/mocap/cmu_60_12_salsa_lead.bvh
+  trim_start_s: 0.05
+fit:
+  limits:
+    velocity: {scale: null}
+    torque: {scale: 1.5, samples: all}
+refine:
+  levels: 0

@@ -1,0 +1,13 @@
+# Thesis ch. 6 on the real CMU salsa clip (lead dancer, 120 fps, 14.1 s).
+# The first ~4 frames ramp in from an unrelated pose, so the lead-in is trimmed.
+name: thesis_raw_negative_control
+description: >-
+  Negative control: fit.solver none passes the raw retargeted salsa through (interpolating spline) with the default limits. The clip's arm speeds are far above HRP-2's (README of the mocap: shoulder 7-12 rad/s), so the certificate must fail; a harness that passed this would be broken.
+expect: fail
+motion:
+  source: ../../../shared/mocap/cmu_60_12_salsa_lead.bvh
+  trim_start_s: 0.05
+fit:
+  solver: none
+refine:
+  levels: 0

@@ -1,0 +1,115 @@
+// odori: the command line. Thin: parse the arguments (cli/cli_args.h), call
+// experiment/, map exceptions to the exit status of DESIGN.md §3:
+// 0 pass, 1 fail, 2 bad input or config, 3 internal error.
+#include <unistd.h>
+
+#include <exception>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "cli/cli_args.h"
+#include "experiment/commands.h"
+#include "experiment/config.h"
+#include "experiment/csv_table.h"
+#include "experiment/pipeline.h"
+#include "experiment/spline_json.h"
+#include "motion/retarget.h"
+#include "render/render_replay.h"
+#include "robot/joint_table_report.h"
+#include "robot/robot_model.h"
+
+namespace odori {
+namespace {
+
+constexpr int kExitPass = 0;
+constexpr int kExitFail = 1;
+constexpr int kExitBadInput = 2;
+constexpr int kExitInternal = 3;
+
+int Run(const CliArgs& cli) {
+  ExperimentConfig config = LoadConfig(cli.target, cli.overrides);
+  ApplyRunModes(config, cli.quick, cli.no_render);
+  RunOptions options;
+  if (cli.out) options.out_dir = *cli.out;
+  options.quick = cli.quick;
+  options.no_render = cli.no_render;
+  options.log = &std::cerr;
+  options.tty = isatty(STDERR_FILENO) == 1;
+  const RunOutcome outcome = RunExperiment(config, options);
+  for (const std::string& reason : outcome.reasons) std::cerr << "odori: fail: " << reason << "\n";
+  std::cout << outcome.results_dir << "\n";
+  if (outcome.pass != config.expect_pass)
+    std::cerr << "odori: note: verdict " << (outcome.pass ? "pass" : "fail") << " but the config expects "
+              << (config.expect_pass ? "pass" : "fail") << "\n";
+  return outcome.pass ? kExitPass : kExitFail;
+}
+
+int Dispatch(const CliArgs& cli) {
+  switch (cli.command) {
+    case Command::kHelp:
+      std::cout << HelpText(cli.help_topic);
+      return kExitPass;
+    case Command::kRun:
+      return Run(cli);
+    case Command::kRetarget: {
+      RetargetCommandOptions options;
+      options.clip = cli.target;
+      options.out_dir = *cli.out;
+      options.trim_s = cli.trim_s;
+      options.model = cli.model;
+      const int samples = RunRetargetCommand(options);
+      std::cerr << "odori: " << samples << " samples at 200 Hz in " << options.out_dir << "/reference_raw.csv\n";
+      return kExitPass;
+    }
+    case Command::kRender: {
+      RenderCommandOptions options;
+      options.results_dir = cli.target;
+      options.camera = cli.camera;
+      options.width = cli.width;
+      options.height = cli.height;
+      const int frames = RunRenderCommand(options);
+      std::cerr << "odori: rendered " << frames << " frames into " << options.results_dir << "\n";
+      return kExitPass;
+    }
+    case Command::kModelInfo:
+      PrintJointTable(RobotModel::Load(cli.target), std::cout);
+      return kExitPass;
+  }
+  return kExitInternal;
+}
+
+}  // namespace
+}  // namespace odori
+
+int main(int argc, char** argv) {
+  using namespace odori;
+  std::vector<std::string> args(argv + 1, argv + argc);
+  // one message on stderr, the exit status says which kind of failure
+  auto fail = [](int status, const std::string& kind, const std::string& message) {
+    std::cerr << "odori: " << kind << ": " << message << "\n";
+    return status;
+  };
+  try {
+    return Dispatch(ParseCliArgs(args));
+  } catch (const UsageError& e) {
+    return fail(kExitBadInput, "usage", e.what());
+  } catch (const ConfigError& e) {
+    return fail(kExitBadInput, "config error", e.what());
+  } catch (const ModelError& e) {
+    return fail(kExitBadInput, "model error", e.what());
+  } catch (const MotionInputError& e) {
+    return fail(kExitBadInput, "motion input error", e.what());
+  } catch (const CsvError& e) {
+    return fail(kExitBadInput, "input error", e.what());
+  } catch (const SplineFormatError& e) {
+    return fail(kExitBadInput, "input error", e.what());
+  } catch (const RenderError& e) {
+    return fail(e.exit_status(), e.exit_status() == kExitBadInput ? "render config error" : "internal error (render)",
+                e.what());
+  } catch (const std::exception& e) {
+    return fail(kExitInternal, "internal error", e.what());
+  } catch (...) {
+    return fail(kExitInternal, "internal error", "unknown exception");
+  }
+}

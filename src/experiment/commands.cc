@@ -1,0 +1,80 @@
+#include "experiment/commands.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "experiment/config.h"
+#include "experiment/csv_table.h"
+#include "experiment/result_files.h"
+#include "experiment/retarget_report.h"
+#include "motion/retarget.h"
+#include "render/render_replay.h"
+#include "robot/robot_model.h"
+
+namespace odori {
+
+namespace fs = std::filesystem;
+
+int RunRetargetCommand(const RetargetCommandOptions& options) {
+  const std::string model =
+      options.model ? *options.model : (fs::path(SourceRoot()) / "models" / "hrp2_upper.xml").string();
+  const RobotModel robot = RobotModel::Load(model);
+  RetargetOptions retarget;
+  if (options.trim_s) retarget.trim_start_s = *options.trim_s;
+  const bool demo = options.clip == kBuiltinDemo;
+  if (!demo && !fs::is_regular_file(options.clip)) throw MotionInputError(options.clip + ": cannot read the BVH clip (no such file)");
+  const RetargetResult motion = demo ? MakeDemoDance(robot, retarget) : RetargetFile(options.clip, robot, retarget);
+
+  // write both files next to each other, the directory created on demand
+  std::error_code ec;
+  fs::create_directories(options.out_dir, ec);
+  if (!fs::is_directory(options.out_dir)) throw std::runtime_error(options.out_dir + ": cannot create the output directory");
+  WriteCsv(TrajectoryTable(motion.trajectory), (fs::path(options.out_dir) / "reference_raw.csv").string());
+  const std::string clip = demo ? options.clip : fs::path(options.clip).filename().string();
+  std::ofstream out(fs::path(options.out_dir) / "retarget.json", std::ios::binary);
+  out << RetargetJson(motion, clip);
+  if (!out) throw std::runtime_error(options.out_dir + "/retarget.json: write failed");
+  return motion.trajectory.num_samples();
+}
+
+int RunRenderCommand(const RenderCommandOptions& options) {
+  const fs::path dir(options.results_dir);
+  if (!fs::is_directory(dir)) throw ConfigError(options.results_dir + ": not a results directory (no such directory)");
+  for (const char* file : {"config.resolved.yaml", "replay.csv", "summary.json"})
+    if (!fs::is_regular_file(dir / file))
+      throw ConfigError(options.results_dir + ": not a finished run (" + file + " is missing)");
+
+  // what ran, how it replayed, and its verdict
+  const ExperimentConfig config = LoadConfig((dir / "config.resolved.yaml").string());
+  const ReplayTrack track = ReadReplayCsv((dir / "replay.csv").string());
+  nlohmann::json summary;
+  try {
+    std::ifstream in(dir / "summary.json");
+    summary = nlohmann::json::parse(in);
+  } catch (const std::exception& e) {
+    throw ConfigError((dir / "summary.json").string() + ": not valid JSON: " + e.what());
+  }
+
+  RenderInput input;
+  input.scene_path = config.scene;
+  input.clip_name = summary.value("clip", std::string());
+  input.verdict = summary.value("verdict", std::string());
+  input.joint_names = track.joint_names;
+  input.time_s = track.time_s;
+  input.actual = track.actual;
+  input.commanded = track.commanded;
+  if (summary.contains("replay") && summary["replay"].contains("stop") && summary["replay"]["stop"].is_object()) {
+    input.stop_time_s = summary["replay"]["stop"].value("time_s", 0.0);
+    input.stop_joint = summary["replay"]["stop"].value("joint", std::string());
+  }
+  RenderOptions render = config.render.options;
+  if (options.camera) render.camera = *options.camera;
+  if (options.width) render.width = *options.width;
+  if (options.height) render.height = *options.height;
+  return RenderReplay(input, render, dir.string()).frames;
+}
+
+}  // namespace odori

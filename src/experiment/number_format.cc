@@ -1,0 +1,17 @@
+#include "experiment/number_format.h"
+
+#include <charconv>
+#include <cmath>
+
+namespace odori {
+
+std::string FormatNumber(double value) {
+  // non-finite values have no JSON/YAML number form; spell them out
+  if (std::isnan(value)) return "nan";
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
+  return std::string(buffer, result.ptr);
+}
+
+}  // namespace odori

@@ -1,0 +1,24 @@
+// RunPlots: plots/*.png of a results directory, drawn by render/plots.py
+// (matplotlib, Agg backend) run as `/usr/bin/python3 <source root>/render/plots.py DIR`.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace odori {
+
+// The plot program failed: the message carries its exit status and stderr.
+// An internal error (exit 3).
+class PlotError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+inline constexpr char kPythonProgram[] = "/usr/bin/python3";
+
+// Runs the plot script on `results_dir` (which holds summary.json,
+// reference_raw.csv, reference.csv, dynamics.csv, replay.csv).
+// @throws PlotError with python's stderr when it exits non-zero.
+void RunPlots(const std::string& results_dir, const std::string& script = "");
+
+}  // namespace odori

@@ -1,0 +1,12 @@
+# Config, overrides and result-file formats: no stage libraries needed.
+odori_add_test(experiment_config_test
+  SOURCES config_test.cc csv_table_test.cc progress_test.cc results_dir_test.cc results_index_test.cc
+  LIBS odori::experiment_config)
+
+# Formats and the whole pipeline over the real stages.
+if(TARGET odori_experiment)
+  odori_add_test(experiment_test
+    SOURCES spline_json_test.cc result_files_test.cc summary_test.cc plots_test.cc pipeline_test.cc
+      servo_torque_caps_test.cc
+    LIBS odori::experiment)
+endif()

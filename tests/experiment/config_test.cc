@@ -1,0 +1,321 @@
+#include "experiment/config.h"
+
+#include <filesystem>
+#include <fstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+namespace odori {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+// A scratch directory with one config file (and whatever files a test adds).
+class ConfigFileTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("odori_config_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+                                        "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_ / "sub");
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string Write(const std::string& relative, const std::string& text) {
+    const fs::path p = dir_ / relative;
+    std::ofstream(p) << text;
+    return p.string();
+  }
+  fs::path dir_;
+};
+
+// Parses text as if it were the file "exp/test.yaml" in the source root.
+ExperimentConfig Parse(const std::string& text, const std::vector<ConfigOverride>& overrides = {}) {
+  return ParseConfig(text, "exp/test.yaml", SourceRoot(), overrides);
+}
+
+// The ConfigError message of parsing `text`, or "" when it parses.
+std::string ErrorOf(const std::string& text, const std::vector<ConfigOverride>& overrides = {}) {
+  try {
+    Parse(text, overrides);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ConfigTest, EmptyConfigGivesDocumentedDefaults) {
+  const ExperimentConfig c = Parse("");
+  EXPECT_EQ(c.name, "test");
+  EXPECT_TRUE(c.expect_pass);
+  EXPECT_EQ(c.model, (fs::path(SourceRoot()) / "models/hrp2_upper.xml").lexically_normal().string());
+  EXPECT_EQ(c.scene, (fs::path(SourceRoot()) / "scenes/stage.xml").lexically_normal().string());
+  EXPECT_EQ(c.motion.source, kBuiltinDemo);
+  EXPECT_TRUE(c.motion.source_path.empty());
+  EXPECT_EQ(c.fit.solver, SolverKind::kAlm);
+  EXPECT_EQ(c.fit.knot_period_s, 0.2);
+  ASSERT_TRUE(c.fit.limits.angle_buffer_rad.has_value());
+  EXPECT_EQ(*c.fit.limits.angle_buffer_rad, 0.0873);
+  EXPECT_FALSE(c.fit.limits.acceleration_limit.has_value());
+  EXPECT_EQ(c.refine.levels, 2);
+  EXPECT_EQ(c.replay.stop_fraction_of_range, 0.02);
+  EXPECT_FALSE(c.replay.stop_rad.has_value());
+  EXPECT_TRUE(c.render.enabled);
+  EXPECT_EQ(c.render.options.width, 640);
+  EXPECT_EQ(c.quick.duration_s, 4.0);
+  EXPECT_EQ(c.report.plot_joints.size(), 4u);
+}
+
+TEST(ConfigTest, ReadsEveryKindOfField) {
+  const ExperimentConfig c = Parse(R"(
+name: salsa-0.8
+description: "fig. 6.3"
+expect: fail
+motion: {trim_start_s: 0.05, duration_s: 3.5, hand_opening_rad: 0.2}
+fit:
+  solver: thesis
+  knot_period_s: 0.1
+  joints: [RARM_JOINT0, RARM_JOINT3]
+  limits:
+    angle_buffer_rad: null
+    velocity: {scale: 0.8, mode: thesis}
+    acceleration: {limit: 50}
+    torque: {scale: null, samples: knots}
+  hand: {weight: 2, intervals_s: [[1, 2.5], [3, 4]]}
+  thesis: {del: 0.002, max_allowable: 7}
+refine: {levels: 0, error_threshold_rad: 0.05, density: false, min_window_control_points: 8}
+replay: {physics_dt_s: 0.0005, interpolation: hold, stop_threshold: {fraction_of_range: 0.01, rad: 0.2}, self_collision: false}
+render: {enabled: false, width: 320, height: 200, fps: 25, camera: side, skeleton: false}
+quick: {duration_s: 2, width: 160, height: 120}
+report: {plot_joints: [LARM_JOINT3]}
+)");
+  EXPECT_EQ(c.name, "salsa-0.8");
+  EXPECT_EQ(c.description, "fig. 6.3");
+  EXPECT_FALSE(c.expect_pass);
+  EXPECT_EQ(c.motion.trim_start_s, 0.05);
+  EXPECT_EQ(*c.motion.duration_s, 3.5);
+  EXPECT_EQ(c.motion.hand_opening_rad, 0.2);
+  EXPECT_EQ(c.fit.solver, SolverKind::kThesis);
+  EXPECT_EQ(c.fit.knot_period_s, 0.1);
+  EXPECT_EQ(c.fit.joints, (std::vector<std::string>{"RARM_JOINT0", "RARM_JOINT3"}));
+  EXPECT_FALSE(c.fit.limits.angle_buffer_rad.has_value());
+  EXPECT_EQ(*c.fit.limits.velocity_scale, 0.8);
+  EXPECT_EQ(c.fit.limits.velocity_mode, VelocityMode::kThesis);
+  EXPECT_EQ(*c.fit.limits.acceleration_limit, 50.0);
+  EXPECT_FALSE(c.fit.limits.torque_scale.has_value());
+  EXPECT_EQ(c.fit.limits.torque_samples, TorqueSamples::kKnots);
+  EXPECT_EQ(c.fit.hand.weight, 2.0);
+  ASSERT_EQ(c.fit.hand.intervals_s.size(), 2u);
+  EXPECT_EQ(c.fit.hand.intervals_s[0], std::make_pair(1.0, 2.5));
+  EXPECT_EQ(c.fit.thesis.del, 0.002);
+  EXPECT_EQ(c.fit.thesis.max_allowable, 7);
+  EXPECT_EQ(c.refine.levels, 0);
+  EXPECT_EQ(c.refine.error_threshold_rad, 0.05);
+  EXPECT_FALSE(c.refine.density);
+  EXPECT_EQ(c.refine.min_window_control_points, 8);
+  EXPECT_EQ(c.replay.physics_dt_s, 0.0005);
+  EXPECT_EQ(c.replay.interpolation, CommandInterpolation::kHold);
+  EXPECT_EQ(c.replay.stop_fraction_of_range, 0.01);
+  EXPECT_EQ(*c.replay.stop_rad, 0.2);
+  EXPECT_FALSE(c.replay.self_collision);
+  EXPECT_FALSE(c.render.enabled);
+  EXPECT_EQ(c.render.options.width, 320);
+  EXPECT_EQ(c.render.options.height, 200);
+  EXPECT_EQ(c.render.options.fps, 25.0);
+  EXPECT_EQ(c.render.options.camera, "side");
+  EXPECT_FALSE(c.render.options.draw_skeleton);
+  EXPECT_EQ(c.quick.duration_s, 2.0);
+  EXPECT_EQ(c.quick.width, 160);
+  EXPECT_EQ(c.report.plot_joints, std::vector<std::string>{"LARM_JOINT3"});
+}
+
+TEST(ConfigTest, OutOfRangeNamesFileLineKeyValueAndRule) {
+  EXPECT_EQ(ErrorOf("name: x\nfit:\n  limits:\n    velocity:\n      scale: -0.8\n"),
+            "exp/test.yaml:5: fit.limits.velocity.scale = -0.8 must be in (0, 2]");
+  EXPECT_THAT(ErrorOf("fit: {knot_period_s: 0}"), HasSubstr("fit.knot_period_s = 0 must be in (0, 5]"));
+  EXPECT_THAT(ErrorOf("refine: {levels: 9}"), HasSubstr("refine.levels = 9 must be an integer in [0, 4]"));
+  EXPECT_THAT(ErrorOf("motion: {trim_start_s: -1}"), HasSubstr("motion.trim_start_s = -1 must be >= 0"));
+  EXPECT_THAT(ErrorOf("render: {width: 2}"), HasSubstr("render.width = 2 must be an integer in [16, 4096]"));
+  EXPECT_THAT(ErrorOf("replay: {stop_threshold: {fraction_of_range: 0}}"),
+              HasSubstr("replay.stop_threshold.fraction_of_range = 0 must be in (0, 1]"));
+}
+
+TEST(ConfigTest, NanAndInfinityAreRejected) {
+  EXPECT_THAT(ErrorOf("fit: {limits: {torque: {scale: .nan}}}"),
+              HasSubstr("fit.limits.torque.scale = .nan must be a finite number"));
+  EXPECT_THAT(ErrorOf("fit: {knot_period_s: .inf}"), HasSubstr("fit.knot_period_s = .inf must be a finite number"));
+}
+
+TEST(ConfigTest, WrongTypesAreRejected) {
+  EXPECT_THAT(ErrorOf("fit: {knot_period_s: fast}"), HasSubstr("fit.knot_period_s = fast must be a number"));
+  EXPECT_THAT(ErrorOf("fit: {knot_period_s: null}"), HasSubstr("fit.knot_period_s = null must be a number"));
+  EXPECT_THAT(ErrorOf("fit: {knot_period_s: [1]}"), HasSubstr("fit.knot_period_s = [1] must be a number"));
+  EXPECT_THAT(ErrorOf("refine: {levels: 1.5}"), HasSubstr("refine.levels = 1.5 must be an integer"));
+  EXPECT_THAT(ErrorOf("refine: {density: maybe}"), HasSubstr("refine.density = maybe must be true or false"));
+  EXPECT_THAT(ErrorOf("fit: 3"), HasSubstr("fit = 3 must be a map with keys solver, knot_period_s"));
+  EXPECT_THAT(ErrorOf("fit: {limits: {torque: null}}"), HasSubstr("fit.limits.torque = null must be a map"));
+  EXPECT_THAT(ErrorOf("fit: {joints: RARM_JOINT0}"), HasSubstr("fit.joints = RARM_JOINT0 must be a list of joint names"));
+  EXPECT_THAT(ErrorOf("fit: {joints: [A, A]}"), HasSubstr("must not repeat A"));
+  EXPECT_THAT(ErrorOf("fit: {hand: {intervals_s: [[2, 1]]}}"),
+              HasSubstr("fit.hand.intervals_s = [[2, 1]] must be a list of [start, end] pairs"));
+  EXPECT_THAT(ErrorOf("- a\n- b\n"), HasSubstr("exp/test.yaml: the config must be a YAML map"));
+}
+
+TEST(ConfigTest, EnumsListTheirChoices) {
+  EXPECT_THAT(ErrorOf("fit: {solver: lbfgs}"), HasSubstr("fit.solver = lbfgs must be one of alm|thesis|none"));
+  EXPECT_THAT(ErrorOf("fit: {limits: {velocity: {mode: half}}}"),
+              HasSubstr("fit.limits.velocity.mode = half must be one of exact|thesis"));
+  EXPECT_THAT(ErrorOf("expect: maybe"), HasSubstr("exp/test.yaml:1: expect = maybe must be pass or fail"));
+  EXPECT_THAT(ErrorOf("replay: {interpolation: cubic}"), HasSubstr("must be one of linear|hold"));
+}
+
+TEST(ConfigTest, UnknownKeysNameTheKeyPathAndTheKnownKeys) {
+  EXPECT_EQ(ErrorOf("name: x\nfit:\n  limits:\n    velocity:\n      scal: 0.8\n"),
+            "exp/test.yaml:5: unknown key fit.limits.velocity.scal (known keys under fit.limits.velocity: scale, mode)");
+  EXPECT_THAT(ErrorOf("colour: red"), HasSubstr("exp/test.yaml:1: unknown key colour (known keys: name, description"));
+}
+
+TEST(ConfigTest, DuplicateKeysAndSyntaxErrorsAreRejected) {
+  EXPECT_THAT(ErrorOf("name: a\nname: b\n"), HasSubstr("exp/test.yaml:2: key name appears twice"));
+  EXPECT_THAT(ErrorOf("fit: {knot_period_s: 0.2\n"), HasSubstr("exp/test.yaml:2:1: YAML syntax error"));
+}
+
+TEST(ConfigTest, NameMustBeUsableAsDirectory) {
+  EXPECT_THAT(ErrorOf("name: ../x"), HasSubstr("name = ../x must use only letters, digits"));
+  EXPECT_THAT(ErrorOf("name: \"\""), HasSubstr("must not be empty"));
+}
+
+TEST(ConfigTest, BuiltinSourceMustBeTheDemo) {
+  EXPECT_THAT(ErrorOf("motion: {source: 'builtin:other'}"),
+              HasSubstr("motion.source = builtin:other must be builtin:demo or a BVH file"));
+}
+
+TEST_F(ConfigFileTest, RelativePathsResolveAgainstTheConfigDirectory) {
+  Write("clip.bvh", "HIERARCHY\n");
+  const std::string path = Write("sub/exp.yaml", "motion: {source: ../clip.bvh}\nmodel: ../model.xml\n");
+  Write("model.xml", "<mujoco/>\n");
+  const ExperimentConfig c = LoadConfig(path);
+  EXPECT_EQ(c.motion.source_path, (dir_ / "clip.bvh").string());
+  EXPECT_EQ(c.model, (dir_ / "model.xml").string());
+  EXPECT_EQ(c.name, "exp");
+}
+
+TEST_F(ConfigFileTest, MissingSourceNamesKeyAndResolvedPath) {
+  const std::string path = Write("sub/exp.yaml", "motion:\n  source: ../nope.bvh\n");
+  try {
+    LoadConfig(path);
+    FAIL() << "expected ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr(path + ":2: motion.source = ../nope.bvh must name an existing BVH file"));
+    EXPECT_THAT(e.what(), HasSubstr((dir_ / "nope.bvh").string()));
+  }
+}
+
+TEST_F(ConfigFileTest, MissingConfigFileIsAConfigError) {
+  try {
+    LoadConfig((dir_ / "absent.yaml").string());
+    FAIL() << "expected ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("absent.yaml: cannot read the experiment config"));
+  }
+}
+
+TEST(OverrideTest, ParsesKeyValue) {
+  const ConfigOverride o = ParseOverride("fit.limits.velocity.scale=0.8");
+  EXPECT_EQ(o.key, "fit.limits.velocity.scale");
+  EXPECT_EQ(o.value, "0.8");
+  EXPECT_EQ(ParseOverride("a=b=c").value, "b=c");
+  EXPECT_THAT([] { ParseOverride("fit.solver"); }, ::testing::ThrowsMessage<ConfigError>(HasSubstr("must be key=value")));
+  EXPECT_THAT([] { ParseOverride("=3"); }, ::testing::ThrowsMessage<ConfigError>(HasSubstr("must be key=value")));
+}
+
+TEST(OverrideTest, SetsDottedPathsWithYamlValues) {
+  const ExperimentConfig c = Parse("fit: {limits: {velocity: {scale: 0.9}}}",
+                                   {ParseOverride("fit.limits.velocity.scale=0.7"), ParseOverride("fit.joints=[RARM_JOINT3]"),
+                                    ParseOverride("fit.limits.torque.scale=null"), ParseOverride("refine.levels=0"),
+                                    ParseOverride("replay.stop_threshold={rad: 0.2}"), ParseOverride("name=other")});
+  EXPECT_EQ(*c.fit.limits.velocity_scale, 0.7);
+  EXPECT_EQ(c.fit.joints, std::vector<std::string>{"RARM_JOINT3"});
+  EXPECT_FALSE(c.fit.limits.torque_scale.has_value());
+  EXPECT_EQ(c.refine.levels, 0);
+  EXPECT_EQ(*c.replay.stop_rad, 0.2);
+  EXPECT_EQ(c.name, "other");
+}
+
+TEST(OverrideTest, LaterOverridesWin) {
+  const ExperimentConfig c = Parse("", {ParseOverride("refine.levels=1"), ParseOverride("refine.levels=2")});
+  EXPECT_EQ(c.refine.levels, 2);
+}
+
+TEST(OverrideTest, UnknownKeyIsAnError) {
+  EXPECT_EQ(ErrorOf("", {ParseOverride("fit.limits.velocity.scal=1")}),
+            "exp/test.yaml: --set fit.limits.velocity.scal=1: unknown key fit.limits.velocity.scal (known keys under "
+            "fit.limits.velocity: scale, mode)");
+  EXPECT_THAT(ErrorOf("", {ParseOverride("colour=red")}), HasSubstr("--set colour=red: unknown key colour"));
+}
+
+TEST(OverrideTest, BadValuesNameTheSetFlag) {
+  EXPECT_EQ(ErrorOf("", {ParseOverride("fit.knot_period_s=0")}),
+            "exp/test.yaml: --set fit.knot_period_s=0: fit.knot_period_s = 0 must be in (0, 5]");
+  EXPECT_THAT(ErrorOf("", {ParseOverride("fit.joints=[a")}), HasSubstr("--set fit.joints=[a: value is not valid YAML"));
+}
+
+TEST_F(ConfigFileTest, OverridePathsResolveLikeConfigValues) {
+  Write("sub/clip.bvh", "HIERARCHY\n");
+  const std::string path = Write("sub/exp.yaml", "name: x\n");
+  const ExperimentConfig c = LoadConfig(path, {ParseOverride("motion.source=clip.bvh")});
+  EXPECT_EQ(c.motion.source_path, (dir_ / "sub/clip.bvh").string());
+}
+
+TEST(ResolvedConfigTest, RoundTripsEveryField) {
+  const ExperimentConfig c = Parse(R"(
+name: rt
+description: "a: b"
+expect: fail
+fit: {solver: thesis, knot_period_s: 0.1, joints: [RARM_JOINT0], limits: {angle_buffer_rad: null, acceleration: {limit: 50}},
+      hand: {intervals_s: [[0.5, 1.25]]}}
+replay: {stop_threshold: {rad: 0.2}}
+motion: {duration_s: 1.5}
+)");
+  const std::string text = ResolvedConfigYaml(c);
+  const ExperimentConfig back = ParseConfig(text, "config.resolved.yaml", "/nonexistent-dir");
+  EXPECT_EQ(ResolvedConfigYaml(back), text);
+  EXPECT_EQ(back.name, "rt");
+  EXPECT_EQ(back.description, "a: b");
+  EXPECT_FALSE(back.expect_pass);
+  EXPECT_EQ(back.model, c.model);
+  EXPECT_EQ(back.fit.knot_period_s, 0.1);
+  EXPECT_FALSE(back.fit.limits.angle_buffer_rad.has_value());
+  EXPECT_EQ(*back.fit.limits.acceleration_limit, 50.0);
+  EXPECT_EQ(back.fit.hand.intervals_s, c.fit.hand.intervals_s);
+  EXPECT_EQ(*back.replay.stop_rad, 0.2);
+  EXPECT_EQ(*back.motion.duration_s, 1.5);
+  EXPECT_THAT(text, HasSubstr("  limits:\n    angle_buffer_rad: null\n"));
+}
+
+TEST(ResolvedConfigTest, ReferenceListsEveryKeyWithDefault) {
+  const std::vector<ConfigKeyDoc> docs = ConfigReference();
+  std::map<std::string, std::string> defaults;
+  for (const ConfigKeyDoc& d : docs) defaults[d.key] = d.default_value;
+  EXPECT_EQ(defaults.at("fit.knot_period_s"), "0.2");
+  EXPECT_EQ(defaults.at("fit.limits.acceleration.limit"), "null");
+  EXPECT_EQ(defaults.at("fit.solver"), "alm");
+  EXPECT_EQ(defaults.at("render.camera"), "\"front\"");
+  EXPECT_EQ(defaults.at("replay.stop_threshold.fraction_of_range"), "0.02");
+  EXPECT_EQ(defaults.count("report.plot_joints"), 1u);
+}
+
+TEST(ResolvedConfigTest, ReadmeDocumentsEveryKeyWithItsDefault) {
+  // tests run from the repo root
+  std::ifstream in("README.md");
+  ASSERT_TRUE(in) << "README.md not found from " << fs::current_path();
+  const std::string readme((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const ConfigKeyDoc& d : ConfigReference()) {
+    std::string value = d.default_value;
+    EXPECT_THAT(readme, HasSubstr("| `" + d.key + "` | `" + value + "` |")) << "README config reference lacks " << d.key;
+  }
+}
+
+}  // namespace
+}  // namespace odori

@@ -1,0 +1,129 @@
+#include "experiment/summary.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "fit/fit.h"
+
+namespace odori {
+namespace {
+
+using ::testing::ElementsAre;
+using ::testing::HasSubstr;
+
+TEST(VerdictTest, PassNeedsFeasibleCertifiedAndCompleted) {
+  FitResult fit;
+  ReplayResult replay;
+  replay.completed = true;
+  std::vector<std::string> reasons;
+  EXPECT_TRUE(Verdict(fit, replay, &reasons));
+  EXPECT_TRUE(reasons.empty());
+}
+
+TEST(VerdictTest, ReasonsListEveryCauseOnce) {
+  FitResult fit;
+  fit.certificate.all_met = false;
+  fit.certificate.violations = {"RARM_JOINT0 velocity 1.2x limit at t=1.000 s", "RARM_JOINT3 torque 1.1x limit at t=2.000 s"};
+  fit.infeasible = {"infeasible: RARM_JOINT0 velocity 1.2x limit at t=1.000 s"};
+  ReplayResult replay;
+  replay.completed = false;
+  replay.stop = StopEvent{3.405, "RARM_JOINT3", 0.0712, 0.0485, "tracking error"};
+  std::vector<std::string> reasons;
+  EXPECT_FALSE(Verdict(fit, replay, &reasons));
+  EXPECT_THAT(reasons, ElementsAre("infeasible: RARM_JOINT0 velocity 1.2x limit at t=1.000 s",
+                                   "limit not certified: RARM_JOINT3 torque 1.1x limit at t=2.000 s",
+                                   "servo stop: RARM_JOINT3 tracking error 0.0712 rad > threshold 0.0485 rad at t=3.405 s"));
+}
+
+TEST(VerdictTest, SimulatorFailureIsAReason) {
+  FitResult fit;
+  ReplayResult replay;
+  replay.stop = StopEvent{0.5, "", 0.0, 0.0, "MuJoCo warning: Nan, Inf or huge value in QACC"};
+  std::vector<std::string> reasons;
+  EXPECT_FALSE(Verdict(fit, replay, &reasons));
+  EXPECT_THAT(reasons, ElementsAre(HasSubstr("replay stopped at t=0.500 s: MuJoCo warning")));
+}
+
+class SummaryJsonTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    config_.name = "t";
+    config_.model = "models/hrp2_upper.xml";
+    robot_ = std::make_unique<RobotModel>(RobotModel::Load("models/hrp2_upper.xml"));
+    motion_.trajectory.joint_names = {"RARM_JOINT0"};
+    motion_.trajectory.angles = Eigen::MatrixXd::Zero(41, 1);
+    motion_.dialect = "builtin:demo";
+    fit_.spline = CubicSpline(0.0, 0.2, {"RARM_JOINT0"}, Eigen::MatrixXd::Zero(4, 1));
+    JointCertificate jc;
+    jc.joint = "RARM_JOINT0";
+    jc.angle = LimitCheck{true, 0.5, 1.0, 0.5, 0.1, true};
+    jc.velocity = LimitCheck{true, 2.0, 4.0, 0.5, 0.2, true};
+    jc.torque.enabled = false;
+    fit_.certificate.joints = {jc};
+    replay_.completed = true;
+    replay_.joints = {JointReplayStats{"RARM_JOINT0", 0.01, 0.08, 0.125, 5.0, 160.3, 0.031, true}};
+    record_.config = &config_;
+    record_.robot = robot_.get();
+    record_.retarget = &motion_;
+    record_.base_fit = &fit_;
+    record_.final_fit = &fit_;
+    record_.refine_levels = &levels_;
+    record_.replay = &replay_;
+    record_.pass = true;
+  }
+  ExperimentConfig config_;
+  std::unique_ptr<RobotModel> robot_;
+  RetargetResult motion_;
+  FitResult fit_;
+  std::vector<RefineLevel> levels_;
+  ReplayResult replay_;
+  RunRecord record_;
+};
+
+TEST_F(SummaryJsonTest, HasTheContractNames) {
+  record_.timings_s = {{"retarget", 0.1}, {"fit", 1.5}};
+  const nlohmann::json j = nlohmann::json::parse(SummaryJson(record_));
+  EXPECT_EQ(j["verdict"], "pass");
+  EXPECT_TRUE(j["reasons"].is_array());
+  EXPECT_EQ(j["fit"]["solver"], "alm");
+  EXPECT_TRUE(j["fit"]["rms_error_rad"].is_number());
+  EXPECT_TRUE(j["fit"]["max_error_rad"].is_number());
+  EXPECT_EQ(j["limits"]["RARM_JOINT0"]["angle"], 0.5);
+  EXPECT_EQ(j["limits"]["RARM_JOINT0"]["velocity"], 0.5);
+  EXPECT_TRUE(j["limits"]["RARM_JOINT0"]["torque"].is_null());
+  EXPECT_TRUE(j["limits"]["RARM_JOINT0"]["acceleration"].is_null());
+  EXPECT_EQ(j["certificate"]["joints"]["RARM_JOINT0"]["velocity"]["peak"], 2.0);
+  EXPECT_EQ(j["replay"]["completed"], true);
+  EXPECT_TRUE(j["replay"]["stop"].is_null());
+  EXPECT_EQ(j["replay"]["max_tracking_error_rad"]["RARM_JOINT0"], 0.01);
+  EXPECT_EQ(j["replay"]["error_ratio"]["RARM_JOINT0"], 0.125);
+  EXPECT_EQ(j["timings_s"]["fit"], 1.5);
+  EXPECT_EQ(j["clip"], "builtin:demo");
+}
+
+TEST_F(SummaryJsonTest, OnlyTimingsDependOnTime) {
+  record_.timings_s = {{"fit", 1.0}};
+  record_.refine_level_times_s = {0.5};
+  nlohmann::json a = nlohmann::json::parse(SummaryJson(record_));
+  record_.timings_s = {{"fit", 2.0}};
+  record_.refine_level_times_s = {0.7};
+  nlohmann::json b = nlohmann::json::parse(SummaryJson(record_));
+  EXPECT_NE(a, b);
+  a.erase("timings_s");
+  b.erase("timings_s");
+  EXPECT_EQ(a, b);
+}
+
+TEST_F(SummaryJsonTest, StopIsWrittenWithItsFields) {
+  replay_.completed = false;
+  replay_.stop = StopEvent{1.25, "RARM_JOINT0", 0.09, 0.08, "tracking error"};
+  const nlohmann::json j = nlohmann::json::parse(SummaryJson(record_));
+  EXPECT_EQ(j["replay"]["stop"]["time_s"], 1.25);
+  EXPECT_EQ(j["replay"]["stop"]["joint"], "RARM_JOINT0");
+  EXPECT_EQ(j["replay"]["stop"]["error_rad"], 0.09);
+  EXPECT_EQ(j["replay"]["stop"]["threshold_rad"], 0.08);
+}
+
+}  // namespace
+}  // namespace odori
