@@ -248,16 +248,20 @@ class ScratchLease {
 
 }  // namespace
 
-Eigen::Vector3d RobotModel::HandPosition(Side side, const Eigen::VectorXd& q) const {
+int RobotModel::CheckHandQuery(Side side, const Eigen::VectorXd& q, const char* caller) const {
   const int s = SideIndex(side);
   if (q.size() != num_joints()) {
-    throw std::invalid_argument(path_ + ": HandPosition: q has " + std::to_string(q.size()) +
+    throw std::invalid_argument(path_ + ": " + caller + ": q has " + std::to_string(q.size()) +
                                 " entries, the model has " + std::to_string(num_joints()) + " joints");
   }
   if (chest_body_ < 0 || wrist_body_[s] < 0) {
-    throw std::invalid_argument(path_ + ": HandPosition needs bodies " + kChestBody + " and " +
-                                kWristBody[s]);
+    throw std::invalid_argument(path_ + ": " + caller + " needs bodies " + kChestBody + " and " + kWristBody[s]);
   }
+  return s;
+}
+
+Eigen::Vector3d RobotModel::HandPosition(Side side, const Eigen::VectorXd& q) const {
+  const int s = CheckHandQuery(side, q, "HandPosition");
   const mjModel* m = model_.get();
   ScratchLease<ScratchPool> lease(*scratch_);
   mjData* d = lease.get();
@@ -275,15 +279,7 @@ Eigen::Vector3d RobotModel::HandPosition(Side side, const Eigen::VectorXd& q) co
 }
 
 Eigen::Matrix3Xd RobotModel::HandJacobian(Side side, const Eigen::VectorXd& q) const {
-  const int s = SideIndex(side);
-  if (q.size() != num_joints()) {
-    throw std::invalid_argument(path_ + ": HandJacobian: q has " + std::to_string(q.size()) +
-                                " entries, the model has " + std::to_string(num_joints()) + " joints");
-  }
-  if (chest_body_ < 0 || wrist_body_[s] < 0) {
-    throw std::invalid_argument(path_ + ": HandJacobian needs bodies " + kChestBody + " and " +
-                                kWristBody[s]);
-  }
+  const int s = CheckHandQuery(side, q, "HandJacobian");
   const mjModel* m = model_.get();
   ScratchLease<ScratchPool> lease(*scratch_);
   mjData* d = lease.get();

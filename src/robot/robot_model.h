@@ -84,6 +84,9 @@ class RobotModel {
   class ScratchPool;  // mjData instances for const, thread-safe kinematics
   RobotModel();
   void ReadJointTable();
+  // The side's index after checking q's size and the chest/wrist bodies; throws
+  // std::invalid_argument naming `caller` otherwise.
+  int CheckHandQuery(Side side, const Eigen::VectorXd& q, const char* caller) const;
   void FindFrames();
 
   std::unique_ptr<mjModel, ModelDeleter> model_;
