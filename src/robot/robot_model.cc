@@ -260,16 +260,19 @@ int RobotModel::CheckHandQuery(Side side, const Eigen::VectorXd& q, const char* 
   return s;
 }
 
-Eigen::Vector3d RobotModel::HandPosition(Side side, const Eigen::VectorXd& q) const {
-  const int s = CheckHandQuery(side, q, "HandPosition");
+void RobotModel::SetPoseKinematics(const Eigen::VectorXd& q, mjData* d) const {
+  // joint angles into qpos (the rest at qpos0), then forward kinematics only
   const mjModel* m = model_.get();
-  ScratchLease<ScratchPool> lease(*scratch_);
-  mjData* d = lease.get();
-
-  // joint angles into qpos, then forward kinematics only
   mju_copy(d->qpos, m->qpos0, m->nq);
   for (int i = 0; i < num_joints(); ++i) d->qpos[joints_[i].qpos_adr] = q[i];
   mj_kinematics(m, d);
+}
+
+Eigen::Vector3d RobotModel::HandPosition(Side side, const Eigen::VectorXd& q) const {
+  const int s = CheckHandQuery(side, q, "HandPosition");
+  ScratchLease<ScratchPool> lease(*scratch_);
+  mjData* d = lease.get();
+  SetPoseKinematics(q, d);
 
   // wrist point in the chest frame: R_c^T (x_w - o_c)
   Eigen::Map<const Eigen::Vector3d> wrist(d->xpos + 3 * wrist_body_[s]);
@@ -285,9 +288,7 @@ Eigen::Matrix3Xd RobotModel::HandJacobian(Side side, const Eigen::VectorXd& q) c
   mjData* d = lease.get();
 
   // kinematics and the com-based dof frames that mj_jacBody needs
-  mju_copy(d->qpos, m->qpos0, m->nq);
-  for (int i = 0; i < num_joints(); ++i) d->qpos[joints_[i].qpos_adr] = q[i];
-  mj_kinematics(m, d);
+  SetPoseKinematics(q, d);
   mj_comPos(m, d);
 
   // world-frame Jacobians of the wrist point and of the chest frame

@@ -12,6 +12,7 @@
 
 struct mjModel_;
 typedef struct mjModel_ mjModel;
+struct mjData_;
 
 namespace odori {
 
@@ -87,6 +88,8 @@ class RobotModel {
   // The side's index after checking q's size and the chest/wrist bodies; throws
   // std::invalid_argument naming `caller` otherwise.
   int CheckHandQuery(Side side, const Eigen::VectorXd& q, const char* caller) const;
+  // The model at joint angles q (others at qpos0) with mj_kinematics run in d.
+  void SetPoseKinematics(const Eigen::VectorXd& q, struct mjData_* d) const;
   void FindFrames();
 
   std::unique_ptr<mjModel, ModelDeleter> model_;

@@ -59,6 +59,20 @@ struct DenseModel {
     h[h.rows() - 2] = limit;
     h[h.rows() - 1] = limit;
   }
+  // lo <= z_v <= hi for every variable v
+  void AddBounds(double lo, double hi) {
+    const int nv = static_cast<int>(tie.cols());
+    for (int v = 0; v < nv; ++v) {
+      Eigen::RowVectorXd e = Eigen::RowVectorXd::Zero(nv);
+      e[v] = 1.0;
+      g.conservativeResize(g.rows() + 2, nv);
+      h.conservativeResize(h.rows() + 2);
+      g.row(g.rows() - 2) = e;
+      h[h.rows() - 2] = hi;
+      g.row(g.rows() - 1) = -e;
+      h[h.rows() - 1] = -lo;
+    }
+  }
 };
 
 DenseModel MakeDenseModel(const JointTrajectory& ref, double period, int m) {
@@ -121,16 +135,7 @@ TEST(AlmFitTest, BoundedProblemMatchesTheKnownOptimum) {
   const double hi0 = info.range_upper - *options.limits.angle_buffer_rad;
   const double inset = 0.1 * options.limit_margin * (hi0 - lo0);
   const double lo = lo0 + inset, hi = hi0 - inset;
-  for (int v = 0; v < m - 4; ++v) {
-    Eigen::RowVectorXd e = Eigen::RowVectorXd::Zero(m - 4);
-    e[v] = 1.0;
-    dm.g.conservativeResize(dm.g.rows() + 2, m - 4);
-    dm.h.conservativeResize(dm.h.rows() + 2);
-    dm.g.row(dm.g.rows() - 2) = e;
-    dm.h[dm.h.rows() - 2] = hi;
-    dm.g.row(dm.g.rows() - 1) = -e;
-    dm.h[dm.h.rows() - 1] = -lo;
-  }
+  dm.AddBounds(lo, hi);
   const Eigen::VectorXd z = SolveDenseQp(dm.a, Eigen::Map<const Eigen::VectorXd>(ref.angles.data(), ref.num_samples()),
                                          dm.g, dm.h);
   const double qp_cost = (dm.a * z - Eigen::Map<const Eigen::VectorXd>(ref.angles.data(), ref.num_samples())).squaredNorm();
@@ -181,16 +186,7 @@ TEST(AlmFitTest, ConvexCaseMatchesADenseQp) {
   const double hi0 = info.range_upper - *options.limits.angle_buffer_rad;
   const double inset = 0.1 * options.limit_margin * (hi0 - lo0);
   const double lo = lo0 + inset, hi = hi0 - inset;
-  for (int v = 0; v < m - 4; ++v) {
-    Eigen::RowVectorXd e = Eigen::RowVectorXd::Zero(m - 4);
-    e[v] = 1.0;
-    dm.g.conservativeResize(dm.g.rows() + 2, m - 4);
-    dm.h.conservativeResize(dm.h.rows() + 2);
-    dm.g.row(dm.g.rows() - 2) = e;
-    dm.h[dm.h.rows() - 2] = hi;
-    dm.g.row(dm.g.rows() - 1) = -e;
-    dm.h[dm.h.rows() - 1] = -lo;
-  }
+  dm.AddBounds(lo, hi);
   const Eigen::Map<const Eigen::VectorXd> theta(ref.angles.data(), ref.num_samples());
   const Eigen::VectorXd z = SolveDenseQp(dm.a, theta, dm.g, dm.h);
   const double qp_cost = (dm.a * z - theta).squaredNorm();

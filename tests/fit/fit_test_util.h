@@ -6,15 +6,20 @@
 #include <vector>
 
 #include "motion/joint_trajectory.h"
+#include "robot/mujoco_inverse_dynamics.h"
 #include "robot/robot_model.h"
 
 namespace odori::fit_test {
 
-inline constexpr char kModelPath[] = "models/hrp2_upper.xml";
-
 inline const RobotModel& Hrp2() {
-  static const RobotModel* robot = new RobotModel(RobotModel::Load(kModelPath));
+  static const RobotModel* robot = new RobotModel(RobotModel::Load(kDefaultModelPath));
   return *robot;
+}
+
+// Inverse dynamics of Hrp2(), one instance for the test program's one thread.
+inline MujocoInverseDynamics& Hrp2Dynamics() {
+  static MujocoInverseDynamics* dynamics = new MujocoInverseDynamics(Hrp2());
+  return *dynamics;
 }
 
 // A reference of `names` sampled at 200 Hz for `duration_s`, joint j following

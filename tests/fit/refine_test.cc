@@ -7,6 +7,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "fit_test_util.h"
 #include "robot/mujoco_inverse_dynamics.h"
 #include "spline/subdivide.h"
 
@@ -71,12 +72,8 @@ TEST(MapWindowsTest, WidenMergeAndTie) {
 class RefineTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    robot_ = new RobotModel(RobotModel::Load(kDefaultModelPath));
-    dynamics_ = new MujocoInverseDynamics(*robot_);
-  }
-  static void TearDownTestSuite() {
-    delete dynamics_;
-    delete robot_;
+    robot_ = &fit_test::Hrp2();
+    dynamics_ = &fit_test::Hrp2Dynamics();
   }
   // A slow motion of three right-arm joints, at rest at both ends, with a
   // fast burst (3.5 - 5 Hz) that a 0.2 s spline cannot follow; seeded.
@@ -109,10 +106,10 @@ class RefineTest : public ::testing::Test {
     options.limits.torque_scale = 0.3;
     return options;
   }
-  static RobotModel* robot_;
+  static const RobotModel* robot_;
   static MujocoInverseDynamics* dynamics_;
 };
-RobotModel* RefineTest::robot_ = nullptr;
+const RobotModel* RefineTest::robot_ = nullptr;
 MujocoInverseDynamics* RefineTest::dynamics_ = nullptr;
 
 TEST_F(RefineTest, NeverBreaksALimitAndNeverRaisesTheError) {

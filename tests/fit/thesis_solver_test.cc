@@ -7,6 +7,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "fit_test_util.h"
 #include "robot/mujoco_inverse_dynamics.h"
 #include "spline/spline_extrema.h"
 
@@ -23,20 +24,16 @@ constexpr double kThesisOvershoot = 1.25;   // thesis ch. 5.2: peak <= 1.25x the
 class ThesisSolverTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    robot_ = new RobotModel(RobotModel::Load(kDefaultModelPath));
-    dynamics_ = new MujocoInverseDynamics(*robot_);
-  }
-  static void TearDownTestSuite() {
-    delete dynamics_;
-    delete robot_;
+    robot_ = &fit_test::Hrp2();
+    dynamics_ = &fit_test::Hrp2Dynamics();
   }
   static CubicSpline Spline(const std::vector<std::string>& names, const Eigen::MatrixXd& p) {
     return CubicSpline(0.0, kPeriod, names, p);
   }
-  static RobotModel* robot_;
+  static const RobotModel* robot_;
   static MujocoInverseDynamics* dynamics_;
 };
-RobotModel* ThesisSolverTest::robot_ = nullptr;
+const RobotModel* ThesisSolverTest::robot_ = nullptr;
 MujocoInverseDynamics* ThesisSolverTest::dynamics_ = nullptr;
 
 // A bump of one control point: the voting puts the begin and middle velocity
