@@ -2,8 +2,11 @@
 // holds models/ and sits beside ../shared/mocap).
 //   retarget_bench                      Google Benchmark timings
 //   retarget_bench --clip_report        per clip: frames at 200 Hz, per arm
-//                                       joint peak velocity / limit and the
-//                                       share of samples outside the range
+//                                       joint peak velocity / limit, the
+//                                       share of samples outside the range,
+//                                       the largest excess, the span (max -
+//                                       min: a winding joint spans turns) and
+//                                       the steps > pi (0: continuous)
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -84,11 +87,14 @@ int ClipReport() {
     std::printf("%s: dialect %s, %d frames at %.4g Hz, trim %.2f s -> %d frames at 200 Hz\n", clip.file,
                 r.dialect.c_str(), r.source_frames, r.source_rate_hz, clip.trim_s,
                 r.trajectory.num_samples());
-    std::printf("  %-12s %12s %10s %12s %6s\n", "joint", "peak/limit", "outside", "excess_rad", "turns");
+    std::printf("  %-12s %12s %10s %12s %10s %6s\n", "joint", "peak/limit", "outside", "excess_rad",
+                "span_rad", "turns");
     for (const odori::JointExcess& e : r.excess) {
       if (e.joint.find("ARM") == std::string::npos || e.joint.back() == '6') continue;
-      std::printf("  %-12s %12.2f %9.1f%% %12.3f %6d\n", e.joint.c_str(), e.peak_velocity / e.velocity_limit,
-                  100.0 * e.fraction_outside_range, e.range_excess_rad, e.turn_steps);
+      const Eigen::VectorXd q = r.trajectory.angles.col(r.trajectory.JointIndex(e.joint));
+      std::printf("  %-12s %12.2f %9.1f%% %12.3f %10.2f %6d\n", e.joint.c_str(),
+                  e.peak_velocity / e.velocity_limit, 100.0 * e.fraction_outside_range, e.range_excess_rad,
+                  q.maxCoeff() - q.minCoeff(), e.turn_steps);
     }
   }
   return 0;

@@ -124,6 +124,7 @@ RunOutcome RunExperiment(const ExperimentConfig& config, const RunOptions& optio
                               : RetargetFile(config.motion.source_path, robot, retarget_options);
   if (config.motion.duration_s) {
     Crop(motion, *config.motion.duration_s);
+    ShiftTurnsIntoRange(robot.joints(), &motion.trajectory);  // the turn that suits the kept window
     motion.excess = MeasureExcess(motion.trajectory, robot.joints());
   }
   record.retarget = &motion;

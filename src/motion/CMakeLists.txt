@@ -1,6 +1,7 @@
 # odori::motion: BVH parsing, skeleton dialects, geometric IK to HRP-2 joints,
 # resampling to 200 Hz, CSV joint-angle I/O, the built-in demo dance.
 add_library(odori_motion
+  angle_continuity.cc
   arm_ik.cc
   bvh.cc
   bvh_kinematics.cc

@@ -2,10 +2,9 @@
 // the value passed from motion/ to fit/ and sim/.
 #pragma once
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace odori {
 

@@ -133,6 +133,12 @@ ArmGeometry ArmGeometryFromModel(const RobotModel& robot) {
     }
     (side == Side::kRight ? arms.right_shoulder : arms.left_shoulder) = shoulder;
     (side == Side::kRight ? arms.right_length : arms.left_length) = length;
+    ArmRanges& ranges = side == Side::kRight ? arms.right_ranges : arms.left_ranges;
+    for (int j = 0; j < kArmJoints; ++j) {
+      const JointInfo& info =
+          robot.Joint((side == Side::kRight ? "RARM_JOINT" : "LARM_JOINT") + std::to_string(j));
+      ranges[j] = AngleRange{info.range_lower, info.range_upper};
+    }
   }
   return arms;
 }
@@ -181,6 +187,7 @@ RetargetResult RetargetClip(const BvhClip& clip, const ArmGeometry& arms, const 
       directions[s][f].upper_arm = to_chest * Direction(shoulder, elbow, clip, "upper arm");
       directions[s][f].forearm = to_chest * Direction(elbow, wrist, clip, "forearm");
       directions[s][f].hand_frame = to_chest * pose.rotation[at(hand[s])] * forearm_axes[s];
+      directions[s][f].elbow_axis = to_chest * pose.rotation[at(fore[s])] * forearm_axes[s].col(1);
       human_wrist[s].row(f) = (to_chest * (wrist - shoulder)).transpose();
       human_length[s] += ((elbow - shoulder).norm() + (wrist - elbow).norm()) / n;
     }
@@ -192,7 +199,8 @@ RetargetResult RetargetClip(const BvhClip& clip, const ArmGeometry& arms, const 
   static_assert(kChestPitch == 1 && kNeckYaw == 2 && kNeckPitch == 3, "trunk columns are 0..3");
   for (int s = 0; s < 2; ++s) {
     const int first = s == 0 ? kRightArm : kLeftArm;
-    raw.block(0, first, n, kArmJoints) = SolveArmIk(directions[s], options.ik);
+    raw.block(0, first, n, kArmJoints) =
+        SolveArmIk(directions[s], options.ik, s == 0 ? arms.right_ranges : arms.left_ranges);
     raw.col(first + kHandJoint).setConstant(options.hand_opening_rad);
   }
 
@@ -211,15 +219,6 @@ RetargetResult RetargetClip(const BvhClip& clip, const ArmGeometry& arms, const 
   result.trajectory.rate_hz = options.rate_hz;
   result.trajectory.joint_names = Hrp2JointNames();
   result.trajectory.angles = ResampleCatmullRom(raw, dt, options.trim_start_s, options.rate_hz, num_out);
-
-  // whole turns: each joint within a turn of its range's centre
-  for (int c = 0; c < kNumHrp2Joints; ++c) {
-    const bool pitch = c == kRightArm || c == kLeftArm;
-    std::vector<double> column(result.trajectory.angles.col(c).data(),
-                               result.trajectory.angles.col(c).data() + num_out);
-    KeepWithinTurn(pitch ? options.ik.shoulder_pitch_center_rad : 0.0, options.ik.turn_margin_rad, &column);
-    result.trajectory.angles.col(c) = Eigen::Map<const Eigen::VectorXd>(column.data(), num_out);
-  }
 
   // 4. hand targets Pos of thesis eq. (5.2), scaled to the robot's arm length
   // and resampled alike
@@ -246,15 +245,14 @@ std::vector<JointExcess> MeasureExcess(const JointTrajectory& trajectory,
     if (c >= 0 && n > 0) {
       const Eigen::VectorXd q = trajectory.angles.col(c);
       int outside = 0;
+      e.turn_steps = CountTurnSteps(q);
       for (int k = 0; k < n; ++k) {
-        // velocity: central differences, one-sided at the ends, modulo whole
-        // turns (a KeepWithinTurn step is not motion)
+        // velocity: central differences, one-sided at the ends
         if (n > 1) {
           const int a = std::max(0, k - 1), b = std::min(n - 1, k + 1);
-          const double v = WrapToPi(q[b] - q[a]) / ((b - a) * trajectory.dt());
+          const double v = (q[b] - q[a]) / ((b - a) * trajectory.dt());
           e.peak_velocity = std::max(e.peak_velocity, std::abs(v));
         }
-        if (k > 0 && std::abs(q[k] - q[k - 1]) > M_PI) ++e.turn_steps;
         const double beyond = std::max(info.range_lower - q[k], q[k] - info.range_upper);
         if (beyond > 0.0) {
           ++outside;
@@ -282,9 +280,20 @@ JointTrajectory ReorderJoints(const JointTrajectory& trajectory, const std::vect
   return out;
 }
 
+void ShiftTurnsIntoRange(const std::vector<JointInfo>& joints, JointTrajectory* trajectory) {
+  for (const JointInfo& info : joints) {
+    const int c = trajectory->JointIndex(info.name);
+    if (c < 0) continue;
+    const int turns =
+        TurnOffsetIntoRange(trajectory->angles.col(c), AngleRange{info.range_lower, info.range_upper});
+    trajectory->angles.col(c).array() += 2.0 * M_PI * turns;
+  }
+}
+
 RetargetResult Retarget(const BvhClip& clip, const RobotModel& robot, const RetargetOptions& options) {
   RetargetResult result = RetargetClip(clip, ArmGeometryFromModel(robot), options);
   result.trajectory = ReorderJoints(result.trajectory, robot.JointNames());
+  ShiftTurnsIntoRange(robot.joints(), &result.trajectory);
   result.excess = MeasureExcess(result.trajectory, robot.joints());
   return result;
 }

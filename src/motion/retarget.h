@@ -26,11 +26,11 @@ struct RetargetOptions {
 // How far the raw retargeted motion exceeds the robot's limits, per joint.
 struct JointExcess {
   std::string joint;
-  double peak_velocity = 0.0;           // [rad/s], whole-turn steps excluded
+  double peak_velocity = 0.0;           // [rad/s]
   double velocity_limit = 0.0;          // [rad/s], the model's
   double range_excess_rad = 0.0;        // max distance outside the range, 0 inside
   double fraction_outside_range = 0.0;  // share of samples outside the range
-  int turn_steps = 0;                   // sample-to-sample steps > pi: whole-turn steps of KeepWithinTurn
+  int turn_steps = 0;                   // sample-to-sample steps > pi; 0 for every retargeted clip
 };
 
 struct RetargetResult {
@@ -46,16 +46,25 @@ struct RetargetResult {
 // HEAD_JOINT0, HEAD_JOINT1, RARM_JOINT0..6, LARM_JOINT0..6.
 const std::vector<std::string>& Hrp2JointNames();
 
-// The robot's arms for the hand targets (5.2), in the chest frame (CHEST_LINK1).
+// The robot's arms for the hand targets (5.2), in the chest frame
+// (CHEST_LINK1), and the arm joints' ranges the IK's held angles aim for
+// (defaults: HRP-2, hrp2/PARAMETERS.md).
 struct ArmGeometry {
   Eigen::Vector3d right_shoulder{0.008, -0.28, 0.181};  // shoulder joint origin [m]
   Eigen::Vector3d left_shoulder{0.008, 0.28, 0.181};    // [m]
   double right_length = 0.5;                            // shoulder to wrist pitch origin, arm straight [m]
   double left_length = 0.5;                             // [m]
+  ArmRanges right_ranges = {AngleRange{-3.14159, 1.0472}, AngleRange{-1.65806, 0.174533},
+                            AngleRange{-1.6057, 1.6057},  AngleRange{-2.3911, 0.0349066},
+                            AngleRange{-1.6057, 1.6057},  AngleRange{-1.6057, 1.6057}};  // JOINT0..5 [rad]
+  ArmRanges left_ranges = {AngleRange{-3.14159, 1.0472}, AngleRange{-0.174533, 1.65806},
+                           AngleRange{-1.6057, 1.6057},  AngleRange{-2.3911, 0.0349066},
+                           AngleRange{-1.6057, 1.6057},  AngleRange{-1.6057, 1.6057}};  // JOINT0..5 [rad]
 };
 
 // Reads the shoulders and arm lengths from the model's forward kinematics
-// (RobotModel::HandPosition at the zero pose and at shoulder pitch -pi/2).
+// (RobotModel::HandPosition at the zero pose and at shoulder pitch -pi/2)
+// and the arm ranges from its joint table.
 // @throws std::logic_error if the model's arm does not follow the HRP-2
 // conventions (hanging along -z at zero, pitch about y).
 ArmGeometry ArmGeometryFromModel(const RobotModel& robot);
@@ -69,25 +78,26 @@ ArmGeometry ArmGeometryFromModel(const RobotModel& robot);
 //     yaw/pitch = of the head relative to the chest; arm angles by SolveArmIk
 //     from the upper arm and forearm directions and the hand's orientation in
 //     the chest frame (the hand's HRP-2 axes from the forearm's bone and the
-//     elbow's principal flexion axis over the clip);
+//     elbow's principal flexion axis over the clip; that axis in each frame
+//     also gives the shoulder yaw at a straight elbow), the angles it holds
+//     at the arm's singularities ending on the branch nearest arms.*_ranges;
 //     the hands (JOINT6) at options.hand_opening_rad;
 //  4. hand targets: robot shoulder + (robot arm length / human arm length) x
 //     (human wrist - human shoulder), in the chest frame;
 //  5. every angle unwrapped at the source rate, then the lead-in
 //     options.trim_start_s dropped and the rest resampled to options.rate_hz
 //     by Catmull-Rom (motion/resample.h); the result starts at t0_s = 0;
-//  6. each angle kept within a turn of its range (KeepWithinTurn in
-//     motion/arm_ik.h): a whole-turn step only where the motion is half a
-//     turn from the range, counted in JointExcess::turn_steps.
+// Every column is continuous (motion/angle_continuity.h): the IK's angles and
+// the trunk's are unwrapped at the source rate, so no sample-to-sample step
+// exceeds pi and no joint jumps by 2 pi (issue #3).
 // @throws MotionInputError on a bad option, a clip lacking a segment, or a
 // trim not shorter than the clip.
 RetargetResult RetargetClip(const BvhClip& clip, const ArmGeometry& arms, const RetargetOptions& options);
 
 // Per joint of `joints`: peak |velocity| (central differences of the samples,
-// one-sided at the ends, taken modulo 2 pi so a whole-turn step does not
-// count as motion), how far and how often the samples leave the joint's
-// range, and the number of steps larger than pi. A joint absent from the
-// trajectory gets zeros.
+// one-sided at the ends), how far and how often the samples leave the
+// joint's range, and the number of steps larger than pi (a check: Retarget's
+// series are continuous). A joint absent from the trajectory gets zeros.
 std::vector<JointExcess> MeasureExcess(const JointTrajectory& trajectory,
                                        const std::vector<JointInfo>& joints);
 
@@ -95,8 +105,19 @@ std::vector<JointExcess> MeasureExcess(const JointTrajectory& trajectory,
 // @throws std::invalid_argument naming a joint the trajectory lacks.
 JointTrajectory ReorderJoints(const JointTrajectory& trajectory, const std::vector<std::string>& names);
 
+// Shifts each joint's whole series by the one multiple of 2 pi that brings it
+// into the joint's range for the most samples (TurnOffsetIntoRange); joints
+// of `joints` absent from the trajectory, or unlimited, are left alone.
+// Retarget calls it; call it again after cutting a trajectory to a window,
+// so the turn suits the samples kept.
+void ShiftTurnsIntoRange(const std::vector<JointInfo>& joints, JointTrajectory* trajectory);
+
 // RetargetClip with the model's arm geometry, the joints in the model's order
-// (robot.JointNames()) and the excess against the model's limits.
+// (robot.JointNames()) and the excess against the model's limits; before the
+// excess is measured, each joint's whole series is shifted by one multiple
+// of 2 pi (ShiftTurnsIntoRange).
+// A joint that winds (the human circles an arm) stays continuous and shows
+// its winding as range excess; the fit clamps it to the range.
 // @throws MotionInputError on a clip lacking a needed segment (names it).
 RetargetResult Retarget(const BvhClip& clip, const RobotModel& robot, const RetargetOptions& options);
 

@@ -1,5 +1,6 @@
 odori_add_test(motion_test
   SOURCES
+    angle_continuity_test.cc
     arm_ik_test.cc
     bvh_kinematics_test.cc
     bvh_test.cc

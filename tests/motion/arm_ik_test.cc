@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -10,6 +11,7 @@ namespace {
 
 constexpr double kRoundTripTolerance = 1e-9;     // [rad]
 constexpr double kMaxStepNearSingularity = 0.1;  // [rad] per frame (the raw yaw jumps by pi)
+constexpr double kDirectionTolerance = 1e-9;     // [rad]
 
 // Random arm angles inside HRP-2's right-arm ranges, away from the IK's
 // singular sets (elbow bent, arm not along the y axis, wrist pitch not near
@@ -27,6 +29,8 @@ TEST(ArmIkTest, ZeroPoseHangsDown) {
   const ArmDirections d = ArmDirectionsFromAngles(ArmAngles::Zero());
   EXPECT_NEAR((d.upper_arm - Eigen::Vector3d(0, 0, -1)).norm(), 0.0, kRoundTripTolerance);
   EXPECT_NEAR((d.hand() - Eigen::Vector3d(0, 0, -1)).norm(), 0.0, kRoundTripTolerance);
+  EXPECT_NEAR((d.elbow_axis - Eigen::Vector3d(0, 1, 0)).norm(), 0.0, kRoundTripTolerance);
+  EXPECT_EQ(ArmDirections().elbow_axis, Eigen::Vector3d::Zero());  // unknown unless given
 }
 
 TEST(ArmIkTest, SignConventions) {
@@ -64,7 +68,8 @@ TEST(ArmIkTest, RandomRegularPosesRoundTrip) {
 TEST(ArmIkTest, ShoulderYawStaysContinuousThroughStraightElbow) {
   // the elbow straightens and bends again on the other side of the upper arm
   // (the hand keeps its orientation): the raw yaw would jump by pi at the
-  // straight elbow
+  // straight elbow. No elbow axis is given (a flip like this would make it
+  // jump too), so the yaw is held along the chord
   std::vector<ArmDirections> frames;
   const int n = 400;
   for (int k = 0; k < n; ++k) {
@@ -79,6 +84,7 @@ TEST(ArmIkTest, ShoulderYawStaysContinuousThroughStraightElbow) {
       q[4] = -M_PI;       // with the hand's orientation unchanged
     }
     frames.push_back(ArmDirectionsFromAngles(q));
+    frames.back().elbow_axis.setZero();
   }
   const Eigen::MatrixXd q = SolveArmIk(frames, ArmIkOptions());
   for (int k = 1; k < n; ++k) {
@@ -95,46 +101,108 @@ TEST(ArmIkTest, ShoulderYawStaysContinuousThroughStraightElbow) {
   }
 }
 
-TEST(ArmIkTest, HoldBlendsTowardNeighbours) {
-  // frames 2..4 ill-defined (weight 0): replaced by the line from frame 1 to 5
-  std::vector<double> angle = {0.0, 0.1, 3.0, -3.0, 1.0, 0.5, 0.6};
-  const std::vector<double> weight = {1, 1, 0, 0, 0, 1, 1};
-  HoldWhereIllDefined(weight, &angle);
-  EXPECT_NEAR(angle[2], 0.2, kRoundTripTolerance);
-  EXPECT_NEAR(angle[3], 0.3, kRoundTripTolerance);
-  EXPECT_NEAR(angle[4], 0.4, kRoundTripTolerance);
-  EXPECT_NEAR(angle[5], 0.5, kRoundTripTolerance);
+TEST(ArmIkTest, ShoulderYawFollowsTheElbowAxisThroughStraightElbow) {
+  // the elbow straightens and bends again while the upper arm twists (yaw
+  // 0.3 -> 2.3 rad, unevenly): the forearm leaves the yaw open at the straight elbow,
+  // the elbow axis gives it, so every angle is the truth
+  std::vector<ArmDirections> frames;
+  std::vector<ArmAngles> truth;
+  const int n = 401;
+  for (int k = 0; k < n; ++k) {
+    const double s = static_cast<double>(k) / (n - 1);
+    ArmAngles q;
+    q << -0.8, -0.4, 0.3 + 2 * s * s, -0.6 * std::abs(2 * s - 1), 0.2, 0.3;
+    truth.push_back(q);
+    frames.push_back(ArmDirectionsFromAngles(q));
+  }
+  const Eigen::MatrixXd q = SolveArmIk(frames, ArmIkOptions());
+  for (int k = 0; k < n; ++k) {
+    for (int j = 0; j < 6; ++j) EXPECT_NEAR(q(k, j), truth[k][j], kRoundTripTolerance) << k << " " << j;
+  }
+  // without the axis the held yaw is the chord, not the twist (0.09 rad off
+  // at the straight elbow)
+  constexpr double kChordDeparture = 0.05;  // [rad]
+  for (ArmDirections& frame : frames) frame.elbow_axis.setZero();
+  const Eigen::MatrixXd chord = SolveArmIk(frames, ArmIkOptions());
+  EXPECT_GT((chord.col(2) - q.col(2)).cwiseAbs().maxCoeff(), kChordDeparture);
 }
 
-TEST(ArmIkTest, UnwrapRemovesTwoPiJumps) {
-  std::vector<double> angle = {3.0, -3.1, 3.05, -3.0};
-  Unwrap(&angle);
-  for (size_t k = 1; k < angle.size(); ++k) EXPECT_LT(std::abs(angle[k] - angle[k - 1]), M_PI);
-  EXPECT_NEAR(angle[1], -3.1 + 2 * M_PI, kRoundTripTolerance);
-  EXPECT_NEAR(WrapToPi(3 * M_PI), M_PI, kRoundTripTolerance);
-  EXPECT_NEAR(WrapToPi(-M_PI), M_PI, kRoundTripTolerance);
-}
-
-TEST(ArmIkTest, KeepWithinTurnStepsOnlyHalfATurnAway) {
-  // a joint turning steadily by 3 turns: steps of 2 pi, each where the series
-  // passes center +- (pi + margin); elsewhere it is unchanged
-  constexpr double kMargin = 0.3;
-  std::vector<double> angle;
-  for (int k = 0; k <= 600; ++k) angle.push_back(0.5 + 6 * M_PI * k / 600.0);
-  const std::vector<double> original = angle;
-  const int steps = KeepWithinTurn(0.0, kMargin, &angle);
-  EXPECT_EQ(steps, 3);
-  for (size_t k = 0; k < angle.size(); ++k) {
-    EXPECT_LE(std::abs(angle[k]), M_PI + kMargin + kRoundTripTolerance) << k;
-    EXPECT_NEAR(std::remainder(angle[k] - original[k], 2 * M_PI), 0.0, kRoundTripTolerance);
-    if (k > 0 && std::abs(angle[k] - angle[k - 1]) > M_PI) {
-      EXPECT_GT(std::abs(angle[k - 1]), M_PI) << k;
+TEST(ArmIkTest, ArmPassingNearTheSidewaysAxisStaysCloseAndContinuous) {
+  // the upper arm sweeps from below to above along a great circle that passes
+  // 0.05 rad from -y (the pitch-roll singularity): the raw pitch turns by
+  // nearly pi within a few frames there. The held pitch spreads the turn
+  // over the singular zone, the roll is solved for it, so the upper arm
+  // stays within its distance from the y axis of the human's
+  constexpr double kMiss = 0.05;  // [rad] closest approach to -y
+  const Eigen::Vector3d closest(std::sin(kMiss), -std::cos(kMiss), 0.0);
+  const int n = 400;
+  std::vector<ArmDirections> frames;
+  std::vector<double> from_axis;
+  for (int k = 0; k < n; ++k) {
+    const double t = -1.2 + 2.4 * k / (n - 1);
+    const Eigen::Vector3d u = std::cos(t) * closest + std::sin(t) * Eigen::Vector3d::UnitZ();
+    ArmAngles q;
+    const double pitch = std::atan2(-u.x(), -u.z());
+    q << pitch, std::asin(u.y()), 0.5 - pitch, -1.0, 0.2, 0.3;  // yaw keeps the twist p + q2 about y
+    frames.push_back(ArmDirectionsFromAngles(q));
+    from_axis.push_back(std::acos(std::min(1.0, std::abs(u.y()))));
+  }
+  ArmRanges ranges;
+  ranges[0] = AngleRange{-3.14159, 1.0472};
+  const ArmIkOptions options;
+  const Eigen::MatrixXd q = SolveArmIk(frames, options, ranges);
+  for (int k = 0; k < n; ++k) {
+    const ArmDirections back = ArmDirectionsFromAngles(q.row(k).transpose());
+    const double error = std::acos(std::clamp(back.upper_arm.dot(frames[k].upper_arm), -1.0, 1.0));
+    EXPECT_LE(error, from_axis[k] + kDirectionTolerance) << k;
+    if (from_axis[k] >= options.sideways_arm_rad) {
+      EXPECT_NEAR((back.hand_frame - frames[k].hand_frame).norm(), 0.0, kRoundTripTolerance) << k;
+    }
+    EXPECT_GE(q(k, 0), ranges[0].lower) << k;
+    EXPECT_LE(q(k, 0), ranges[0].upper) << k;
+    if (k > 0) {
+      for (int j = 0; j < 6; ++j)
+        EXPECT_LT(std::abs(q(k, j) - q(k - 1, j)), kMaxStepNearSingularity) << k << " " << j;
     }
   }
-  // the first sample is brought into [center - pi, center + pi)
-  std::vector<double> far = {4 * M_PI + 0.1, 4 * M_PI + 0.2};
-  EXPECT_EQ(KeepWithinTurn(-1.0, kMargin, &far), 0);
-  EXPECT_NEAR(far[0], 0.1, kRoundTripTolerance);
+}
+
+TEST(ArmIkTest, RollSolvedForTheHeldPitchKeepsTheUpperArmClose) {
+  // the upper arm comes up sideways, circles the -y axis once at 0.1 rad
+  // (the raw pitch turns a full turn) and goes back down: the held pitch
+  // stays near its chord, far from the raw one, so only a roll solved for
+  // the held pitch keeps the arm within 0.1 rad (asin(u_y) would be up to
+  // 0.2 rad off)
+  constexpr double kCircle = 0.1;  // [rad] from -y while circling
+  std::vector<ArmDirections> frames;
+  std::vector<double> from_axis;
+  auto add = [&](double delta, double phi) {
+    const Eigen::Vector3d u(std::sin(delta) * std::cos(phi), -std::cos(delta),
+                            std::sin(delta) * std::sin(phi));
+    ArmAngles q;
+    q << std::atan2(-u.x(), -u.z()), std::asin(u.y()), 0.5, -1.0, 0.2, 0.3;
+    frames.push_back(ArmDirectionsFromAngles(q));
+    from_axis.push_back(delta);
+  };
+  const int n = 300;
+  for (int k = 0; k < n; ++k) add(1.2 - (1.2 - kCircle) * k / n, -M_PI / 2);
+  for (int k = 0; k < 4 * n; ++k) add(kCircle, -M_PI / 2 + 2 * M_PI * k / (4 * n));
+  for (int k = 0; k <= n; ++k) add(kCircle + (1.2 - kCircle) * k / n, -M_PI / 2);
+  const Eigen::MatrixXd q = SolveArmIk(frames, ArmIkOptions());
+  double worst = 0.0;
+  for (size_t k = 0; k < frames.size(); ++k) {
+    const ArmDirections back = ArmDirectionsFromAngles(q.row(k).transpose());
+    const double error = std::acos(std::clamp(back.upper_arm.dot(frames[k].upper_arm), -1.0, 1.0));
+    EXPECT_LE(error, from_axis[k] + kDirectionTolerance) << k;
+    worst = std::max(worst, error);
+    if (k > 0) {
+      EXPECT_LT(std::abs(q(k, 0) - q(k - 1, 0)), kMaxStepNearSingularity) << k;
+    }
+  }
+  // the held pitch really is far from the raw one somewhere
+  EXPECT_GT(worst, kCircle / 2);
+  // back down where it came up, on the same turn
+  EXPECT_NEAR(q(frames.size() - 1, 0), q(0, 0), kRoundTripTolerance);
 }
 
 }  // namespace

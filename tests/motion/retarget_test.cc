@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <random>
 
 #include "motion/bvh.h"
@@ -53,6 +54,16 @@ TEST_F(RetargetTest, ModelArmGeometryMatchesParameters) {
   EXPECT_NEAR((arms.left_shoulder - Eigen::Vector3d(0.008, 0.28, 0.181)).norm(), 0.0, kHandTolerance);
   EXPECT_NEAR(arms.right_length, 0.5, kHandTolerance);
   EXPECT_NEAR(arms.left_length, 0.5, kHandTolerance);
+  // the arm ranges the IK aims for are the model's
+  for (int j = 0; j < 6; ++j) {
+    const JointInfo& right = robot_->Joint("RARM_JOINT" + std::to_string(j));
+    const JointInfo& left = robot_->Joint("LARM_JOINT" + std::to_string(j));
+    EXPECT_EQ(arms.right_ranges[j].lower, right.range_lower) << j;
+    EXPECT_EQ(arms.right_ranges[j].upper, right.range_upper) << j;
+    EXPECT_EQ(arms.left_ranges[j].lower, left.range_lower) << j;
+    EXPECT_EQ(arms.left_ranges[j].upper, left.range_upper) << j;
+  }
+  EXPECT_GT(arms.left_ranges[1].upper, 1.0);  // the left roll range is mirrored
 }
 
 TEST_F(RetargetTest, RoundTripFromKnownJointAnglesThroughTheModel) {
@@ -168,25 +179,60 @@ TEST_F(RetargetTest, YamlDialectMapsOtherNames) {
 }
 
 TEST(MeasureExcessTest, VelocityRangeAndTurnSteps) {
+  // a joint turning continuously past pi at 2 rad/s: no turn step, and the
+  // velocity from plain differences
   JointTrajectory t;
-  t.joint_names = {"A"};
-  t.angles.resize(5, 1);
-  t.angles << 0.0, 0.01, 0.02 + 2 * M_PI, 0.03 + 2 * M_PI, 0.04 + 2 * M_PI;  // 2 rad/s and one turn step
+  t.joint_names = {"A", "C"};
+  t.angles.resize(5, 2);
+  t.angles.col(0) << 3.12, 3.13, 3.14, 3.15, 3.16;
+  t.angles.col(1) << 0.0, 0.01, 0.02 + 2 * M_PI, 0.03 + 2 * M_PI, 0.04 + 2 * M_PI;  // one 2 pi step
   JointInfo a;
   a.name = "A";
   a.range_lower = -1.0;
   a.range_upper = 1.0;
   a.velocity_limit = 3.0;
+  JointInfo c = a;
+  c.name = "C";
   JointInfo missing;
   missing.name = "B";
-  const std::vector<JointExcess> e = MeasureExcess(t, {a, missing});
-  ASSERT_EQ(e.size(), 2u);
+  const std::vector<JointExcess> e = MeasureExcess(t, {a, missing, c});
+  ASSERT_EQ(e.size(), 3u);
   EXPECT_NEAR(e[0].peak_velocity, 2.0, 1e-9);
-  EXPECT_EQ(e[0].turn_steps, 1);
-  EXPECT_NEAR(e[0].range_excess_rad, 0.04 + 2 * M_PI - 1.0, 1e-12);
-  EXPECT_NEAR(e[0].fraction_outside_range, 0.6, 1e-12);
+  EXPECT_EQ(e[0].turn_steps, 0);
+  EXPECT_NEAR(e[0].range_excess_rad, 3.16 - 1.0, 1e-12);
+  EXPECT_NEAR(e[0].fraction_outside_range, 1.0, 1e-12);
   EXPECT_EQ(e[0].velocity_limit, 3.0);
   EXPECT_EQ(e[1].peak_velocity, 0.0);
+  // a step is counted and, being no motion the robot could make, not hidden
+  // from the velocity
+  EXPECT_EQ(e[2].turn_steps, 1);
+  EXPECT_GT(e[2].peak_velocity, M_PI / (2 * t.dt()));
+}
+
+TEST(ShiftTurnsIntoRangeTest, ShiftsEachJointByWholeTurns) {
+  JointTrajectory t;
+  t.joint_names = {"A", "B", "C"};
+  t.angles.resize(3, 3);
+  t.angles.col(0) << 0.1 + 4 * M_PI, 0.2 + 4 * M_PI, 0.3 + 4 * M_PI;  // two turns up
+  t.angles.col(1) << 5.0, 6.0, 7.0;                                   // no range
+  t.angles.col(2) << -0.5, 0.0, 0.5;                                  // inside
+  JointInfo a;
+  a.name = "A";
+  a.range_lower = -1.0;
+  a.range_upper = 1.0;
+  JointInfo b;
+  b.name = "B";
+  b.range_lower = -std::numeric_limits<double>::infinity();
+  b.range_upper = std::numeric_limits<double>::infinity();
+  JointInfo c = a;
+  c.name = "C";
+  JointInfo missing = a;
+  missing.name = "D";
+  const Eigen::MatrixXd before = t.angles;
+  ShiftTurnsIntoRange({a, b, c, missing}, &t);
+  EXPECT_NEAR((t.angles.col(0) - Eigen::Vector3d(0.1, 0.2, 0.3)).norm(), 0.0, 1e-12);
+  EXPECT_EQ(t.angles.col(1), before.col(1));
+  EXPECT_EQ(t.angles.col(2), before.col(2));
 }
 
 // Mirrors a clip left/right: X (the CMU left axis) negated in offsets and
