@@ -6,11 +6,10 @@ description: >-
   acceleration 50 rad/s^2 limits, no force limit. The thesis's velocity limit of 5 rad/s is above
   every HRP-2 arm limit (2.24-4.73 rad/s), so odori keeps the model's limits (scale 1.0), which
   imply it; the acceleration limit is exact at the knots (q'' is piecewise linear). Expected fail,
-  measured on the full clip (odori run --no-render): the fit does not fully converge: it ends
-  infeasible at RARM_JOINT0 velocity 1.0009x (reported, not passed), and near t = 1.88 s the right
-  wrist hits the waist (contact BODY-RARM_LINK5, then RARM_LINK4 and LARM_LINK4) and the blocked
-  RARM_JOINT2 trips the 2%-of-range stop at about 1.9 s: the fit has no self-collision constraint,
-  and the dancer's hands pass where HRP-2's wide waist is.
+  measured on the full clip (odori run --no-render): every limit is certified, but near t = 1.88 s
+  the right wrist hits the waist (contact BODY-RARM_LINK5, then RARM_LINK4 and LARM_LINK4) and the
+  blocked RARM_JOINT2 trips the 2%-of-range stop at about 1.9 s: the fit has no self-collision
+  constraint, and the dancer's hands pass where HRP-2's wide waist is.
 expect: fail
 motion:
   source: ../../../shared/mocap/cmu_60_12_salsa_lead.bvh

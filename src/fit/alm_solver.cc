@@ -26,7 +26,10 @@ constexpr double kMuGrowth = 10.0;     // when the violation did not fall by kMu
 constexpr double kMuProgress = 0.25;
 constexpr double kMuMax = 1e12;
 constexpr int kInnerIterations = 100;  // Ceres iterations per round (inexact inner solves stalled the loop)
-constexpr double kStopComplementarity = 1e-6;  // min(lambda, -g), normalized
+// max min(lambda, -g) over the normalized constraints at the stop: a
+// multiplier may remain on a constraint up to 1e-4 of its target inside it
+// (IPOPT's default compl_inf_tol); 1e-6 cost rounds that moved nothing.
+constexpr double kStopComplementarity = 1e-4;
 constexpr double kStopFraction = 0.05;         // of the margin: how close to the targets
 constexpr double kStallRatio = 0.99;           // a round that kept this much of the violation made no progress
 constexpr double kStallMuFactor = 1e-4;        // penalty relaxation after a stall
@@ -82,17 +85,6 @@ std::array<double, 4> PointsFrom(const SpanParams& sp, int jj, double const* con
   std::array<double, 4> p{};
   for (int c = 0; c < 4; ++c) p[c] = sp.slot[jj][c] >= 0 ? parameters[sp.slot[jj][c]][0] : sp.fixed[jj][c];
   return p;
-}
-
-// The vertex of the velocity parabola on a span with control points p
-// (u* = -c2 / (3 c3), as in spline/spline_extrema.h), clamped to [0, 1].
-// Inside the span the vertex velocity is smooth in p and its gradient is the
-// basis derivative at u* (envelope theorem); outside it the constraint
-// falls back to an endpoint, which has its own constraint too.
-double VelocityVertex(const std::array<double, 4>& p) {
-  const double den = -p[0] + 3.0 * p[1] - 3.0 * p[2] + p[3];
-  if (den == 0.0) return 0.5;
-  return std::clamp(-(p[0] - 2.0 * p[1] + p[2]) / den, 0.0, 1.0);
 }
 
 // Thesis eq. (5.1) on one span of one joint, compressed: the span's samples
@@ -153,23 +145,91 @@ struct SpanConstraint {
   int joint = 0;
   int span = 0;
   int order = 1;        // 1 velocity, 2 acceleration
-  double u = 0.0;       // local time (unless vertex)
-  bool vertex = false;  // at the velocity parabola's vertex (exact mode)
+  double u = 0.0;         // local time of a point constraint
+  bool interior = false;  // the interior (between-knot) velocity constraint (exact mode)
   double limit = 0.0;   // the limit itself
   double target = 0.0;  // (1 - margin) limit, what the loop aims at
 };
 
-// Signed value and basis coefficients of a constraint for control points p.
-double ConstraintValue(const SpanConstraint& c, const std::array<double, 4>& p, double knot_period_s,
-                       std::array<double, 4>* coef, double* u_out, bool exact_vertex) {
-  const double u = c.vertex && exact_vertex ? VelocityVertex(p) : c.u;
-  const BasisWeights w = CubicBasis(u);
+// Where |q̇| peaks on a span with control points p: at an end or at the
+// parabola's vertex u* = -c2 / (3 c3) (as in spline/spline_extrema.h) when
+// that lies inside the span.
+double VelocityPeakParameter(const std::array<double, 4>& p) {
+  auto speed = [&p](double u) {
+    const BasisWeights w = CubicBasis(u);
+    return std::abs(w.db[0] * p[0] + w.db[1] * p[1] + w.db[2] * p[2] + w.db[3] * p[3]);
+  };
+  double best = speed(1.0) > speed(0.0) ? 1.0 : 0.0;
+  const double den = -p[0] + 3.0 * p[1] - 3.0 * p[2] + p[3];
+  if (den != 0.0) {
+    const double u = -(p[0] - 2.0 * p[1] + p[2]) / den;
+    if (u > 0.0 && u < 1.0 && speed(u) > speed(best)) best = u;
+  }
+  return best;
+}
+
+// Normalized value g (<= 0 when met) of a constraint for control points p,
+// and its gradient in p.
+//
+// A point constraint is |d^order q / dt^order (u)| <= target at a fixed u,
+// g = (|B^(order)(u) p| - t) / t.
+//
+// The interior constraint makes the velocity limit exact between the knots.
+// On a span, q̇(u) is a quadratic with Bernstein
+// coefficients b0 = (p2 - p0) / 2T, b1 = (p2 - p1) / T, b2 = (p3 - p1) / 2T.
+// With a = s (b1 - b0) and b = s (b1 - b2), s q̇ has an interior maximum
+// exactly when a, b > 0, and it is h = s b1 - a b / (a + b) there; elsewhere
+// h = s b1 <= max(s b0, s b2), the ends the knot constraints bound. Only the
+// sign s of b1 can be near its limit (the other has h <= 0), so one
+// constraint per span takes s = sign(b1). So
+// h <= t together with the knots is the exact limit, h is continuous with a
+// gradient bounded by the basis (a b / (a + b) has partials in [0, 1]), and
+// it fades to the knots as the vertex reaches an end. Evaluating q̇ at the
+// parabola's vertex instead jumped where the third difference changes sign
+// and had a gradient like 1 / c3^2 on spans of near constant velocity (the
+// saturated ones), and the trust region stalled on both.
+double ConstraintG(const SpanConstraint& c, const std::array<double, 4>& p, double knot_period_s,
+                   std::array<double, 4>* gradient) {
+  const double t = c.target;
+  if (c.interior) {
+    const double h = 1.0 / knot_period_s;
+    const double b0 = 0.5 * h * (p[2] - p[0]), b1 = h * (p[2] - p[1]), b2 = 0.5 * h * (p[3] - p[1]);
+    const double s = b1 >= 0.0 ? 1.0 : -1.0;  // the other sign is far from its limit (h <= 0)
+    const double a = s * (b1 - b0), b = s * (b1 - b2);
+    double bump = 0.0, da = 0.0, db = 0.0;  // a b / (a + b) and its partials
+    if (a > 0.0 && b > 0.0) {
+      const double sum = a + b;
+      bump = a * b / sum;
+      da = b * b / (sum * sum);
+      db = a * a / (sum * sum);
+    }
+    if (gradient) {
+      // dh/db0 = s da, dh/db1 = s (1 - da - db), dh/db2 = s db; chained with db/dp
+      const double g0 = s * da / t, g1 = s * (1.0 - da - db) / t, g2 = s * db / t;
+      *gradient = {-0.5 * h * g0, -h * g1 - 0.5 * h * g2, 0.5 * h * g0 + h * g1, 0.5 * h * g2};
+    }
+    return (s * b1 - bump - t) / t;
+  }
+  const BasisWeights w = CubicBasis(c.u);
   const double scale = c.order == 1 ? 1.0 / knot_period_s : 1.0 / (knot_period_s * knot_period_s);
   std::array<double, 4> k{};
   for (int i = 0; i < 4; ++i) k[i] = (c.order == 1 ? w.db[i] : w.ddb[i]) * scale;
-  if (coef) *coef = k;
-  if (u_out) *u_out = u;
-  return k[0] * p[0] + k[1] * p[1] + k[2] * p[2] + k[3] * p[3];
+  const double value = k[0] * p[0] + k[1] * p[1] + k[2] * p[2] + k[3] * p[3];
+  if (gradient)
+    for (int i = 0; i < 4; ++i) (*gradient)[i] = (value >= 0.0 ? 1.0 : -1.0) * k[i] / t;
+  return (std::abs(value) - t) / t;
+}
+
+// The peak a constraint bounds, for the report: |value| at a point
+// constraint, the exact peak of |q̇| over the span for an interior one;
+// u: where.
+double ConstraintPeak(const SpanConstraint& c, const std::array<double, 4>& p, double knot_period_s, double* u) {
+  *u = c.interior ? VelocityPeakParameter(p) : c.u;
+  const BasisWeights w = CubicBasis(*u);
+  const double scale = c.order == 1 ? 1.0 / knot_period_s : 1.0 / (knot_period_s * knot_period_s);
+  double value = 0.0;
+  for (int i = 0; i < 4; ++i) value += (c.order == 1 ? w.db[i] : w.ddb[i]) * scale * p[i];
+  return std::abs(value);
 }
 
 // Augmented Lagrangian residuals sqrt(mu) max(0, g + lambda/mu) of the
@@ -194,19 +254,16 @@ class SpanLimitCost : public ceres::CostFunction {
     const int nb = static_cast<int>(params_.vars.size());
     for (size_t r = 0; r < ids_.size(); ++r) {
       const SpanConstraint& c = (*all_)[ids_[r]];
-      std::array<double, 4> k{};
-      const double value = ConstraintValue(c, p, knot_period_s_, &k, nullptr, true);
-      const double a = (std::abs(value) - c.target) / c.target + (*lambda_)[ids_[r]] / mu;
+      std::array<double, 4> dg{};
+      const double a = ConstraintG(c, p, knot_period_s_, &dg) + (*lambda_)[ids_[r]] / mu;
       residuals[r] = a > 0.0 ? sqrt_mu * a : 0.0;
       if (!jacobians) continue;
       for (int b = 0; b < nb; ++b)
         if (jacobians[b]) jacobians[b][r] = 0.0;
       if (a <= 0.0) continue;
-      // envelope theorem at the vertex: d value / dp = coefficients at u*
-      const double f = sqrt_mu * (value >= 0.0 ? 1.0 : -1.0) / c.target;
       for (int i = 0; i < 4; ++i)
         if (params_.slot[0][i] >= 0 && jacobians[params_.slot[0][i]])
-          jacobians[params_.slot[0][i]][r] += f * k[i];
+          jacobians[params_.slot[0][i]][r] += sqrt_mu * dg[i];
     }
     return true;
   }
@@ -499,13 +556,13 @@ class AlmProblem : public ceres::EvaluationCallback {
         if (!layout_.SpanHasVars(j, k)) continue;
         const bool last_edge = k == ns - 1 || !layout_.SpanHasVars(j, k + 1);
         std::vector<int> ids;
-        auto add = [&](int order, double u, bool vertex, double limit) {
+        auto add = [&](int order, double u, bool interior, double limit) {
           SpanConstraint c;
           c.joint = j;
           c.span = k;
           c.order = order;
           c.u = u;
-          c.vertex = vertex;
+          c.interior = interior;
           c.limit = limit;
           c.target = (1.0 - in_.options->limit_margin) * limit;
           ids.push_back(static_cast<int>(constraints_.size()));
@@ -515,8 +572,8 @@ class AlmProblem : public ceres::EvaluationCallback {
           const double v = *lim.velocity_scale * info.velocity_limit;
           if (lim.velocity_mode == VelocityMode::kExact) {
             add(1, 0.0, false, v);  // knot k
-            add(1, 0.5, true, v);   // the parabola's vertex
             if (last_edge) add(1, 1.0, false, v);
+            add(1, 0.0, true, v);  // between the knots
           } else {
             add(1, 0.0, false, v);  // thesis eq. (5.6), begin
             add(1, 0.5, false, v);  // thesis eq. (5.7), middle
@@ -763,10 +820,17 @@ class AlmProblem : public ceres::EvaluationCallback {
 
   // Evaluates every enforced constraint at x: updates the multipliers when
   // `update`, returns the largest normalized violation of the targets and
-  // fills `worst` with peak/limit per (joint, kind) above 1.
+  // fills `worst` with peak/limit per (joint, kind) above 1. Complementarity
+  // is measured with the updated multipliers, max min(lambda+, -g), as in
+  // Birgin & Martinez's augmented Lagrangian: a multiplier that the update
+  // drops to zero is no longer a violation.
   double Measure(const std::vector<double>& x, bool update, std::map<std::pair<int, int>, Worst>* worst) {
     double max_g = -std::numeric_limits<double>::infinity();
     complementarity_ = 0.0;
+    auto step = [&](double* lambda, double g) {
+      if (update) *lambda = std::max(0.0, *lambda + mu_ * g);
+      complementarity_ = std::max(complementarity_, std::min(*lambda, -g));
+    };
     const CubicSpline& s = layout_.start;
     for (size_t i = 0; i < bound_vars_.size(); ++i) {
       const int v = bound_vars_[i];
@@ -774,12 +838,8 @@ class AlmProblem : public ceres::EvaluationCallback {
       const double inset = 0.1 * in_.options->limit_margin * (upper_[v] - lower_[v]);
       const double g_lo = (lower_[v] + inset - x[v]) / range, g_hi = (x[v] - upper_[v] + inset) / range;
       max_g = std::max({max_g, g_lo, g_hi});
-      complementarity_ = std::max({complementarity_, std::min(lambda_bound_[2 * v], -g_lo),
-                                   std::min(lambda_bound_[2 * v + 1], -g_hi)});
-      if (update) {
-        lambda_bound_[2 * v] = std::max(0.0, lambda_bound_[2 * v] + mu_ * g_lo);
-        lambda_bound_[2 * v + 1] = std::max(0.0, lambda_bound_[2 * v + 1] + mu_ * g_hi);
-      }
+      step(&lambda_bound_[2 * v], g_lo);
+      step(&lambda_bound_[2 * v + 1], g_hi);
       const double out = std::max(lower_[v] - x[v], x[v] - upper_[v]);
       if (worst && out > 0.0) {
         Worst& w = (*worst)[{layout_.var_joint[v], 0}];
@@ -793,20 +853,18 @@ class AlmProblem : public ceres::EvaluationCallback {
       double pp[4];
       layout_.SpanPoints(x, c.joint, c.span, pp);
       const std::array<double, 4> p = {pp[0], pp[1], pp[2], pp[3]};
-      double u = 0.0;
-      const double value = ConstraintValue(c, p, knot_period_s_, nullptr, &u, true);
-      const double g = (std::abs(value) - c.target) / c.target;
+      const double g = ConstraintG(c, p, knot_period_s_, nullptr);
       max_g = std::max(max_g, g);
-      complementarity_ = std::max(complementarity_, std::min(lambda_span_[i], -g));
-      if (update) lambda_span_[i] = std::max(0.0, lambda_span_[i] + mu_ * g);
-      const double ratio = std::abs(value) / c.limit;
+      step(&lambda_span_[i], g);
+      double u = 0.0;
+      const double peak = ConstraintPeak(c, p, knot_period_s_, &u);
+      const double ratio = peak / c.limit;
       if (worst && ratio > 1.0) {
         Worst& w = (*worst)[{c.joint, c.order}];
-        if (ratio > w.ratio) w = {ratio, std::abs(value), c.limit, s.t0_s() + (c.span + u) * knot_period_s_};
+        if (ratio > w.ratio) w = {ratio, peak, c.limit, s.t0_s() + (c.span + u) * knot_period_s_};
       }
     }
     if (!torque_rows_.empty()) {
-      last_tau_ = AllTorques(x);
       const size_t nr = torque_rows_.size();
       for (size_t g = 0; g < grid_.size(); ++g) {
         if (torque_of_grid_[g] < 0) continue;  // no unknowns: nothing to enforce
@@ -815,8 +873,7 @@ class AlmProblem : public ceres::EvaluationCallback {
           const double tau = std::abs(last_tau_(g, row.robot_index));
           const double gv = (tau - row.target) / row.target;
           max_g = std::max(max_g, gv);
-          complementarity_ = std::max(complementarity_, std::min(lambda_tau_[g * nr + r], -gv));
-          if (update) lambda_tau_[g * nr + r] = std::max(0.0, lambda_tau_[g * nr + r] + mu_ * gv);
+          step(&lambda_tau_[g * nr + r], gv);
           const double ratio = tau / row.limit;
           if (worst && ratio > 1.0) {
             Worst& w = (*worst)[{row.spline_joint, 3}];
@@ -829,10 +886,9 @@ class AlmProblem : public ceres::EvaluationCallback {
     return max_g;
   }
 
-  // Torque samples that broke their limit at x without being in the last
-  // problem: they join every later problem. Returns how many.
-  int ForceUnscreened(const std::vector<double>& x) {
-    const Eigen::MatrixXd tau = AllTorques(x);
+  // Torque samples that broke their target in last_tau_ without being in the
+  // last problem: they join every later problem. Returns how many.
+  int ForceUnscreened() {
     std::vector<bool> in_problem(torque_data_.size(), false);
     for (int i : active_) in_problem[i] = true;
     int added = 0;
@@ -840,7 +896,7 @@ class AlmProblem : public ceres::EvaluationCallback {
       if (in_problem[i] || forced_[i]) continue;
       const int g = torque_data_[i]->grid_index;
       for (const TorqueRow& row : torque_rows_)
-        if (std::abs(tau(g, row.robot_index)) > row.target) {
+        if (std::abs(last_tau_(g, row.robot_index)) > row.target) {
           forced_[i] = true;
           ++added;
           break;
@@ -851,9 +907,10 @@ class AlmProblem : public ceres::EvaluationCallback {
 
   // Torque samples in the next Ceres problem: near their limit, with a
   // multiplier, or forced in by an earlier round.
-  void Screen() {
+  void Screen(bool none) {
     if (forced_.size() != torque_data_.size()) forced_.assign(torque_data_.size(), false);
     active_.clear();
+    if (none) return;
     const size_t nr = torque_rows_.size();
     for (size_t i = 0; i < torque_data_.size(); ++i) {
       const int g = torque_data_[i]->grid_index;
@@ -931,17 +988,17 @@ class AlmProblem : public ceres::EvaluationCallback {
     std::map<std::pair<int, int>, Worst> worst;
     const int max_outer = std::max(1, in_.options->max_outer_iterations);
     for (int outer = 1; outer <= max_outer; ++outer) {
-      Screen();
+      // round 1 without torque when kinematic limits exist: they decide most
+      // of it (the start's torque comes from velocities they remove), and a
+      // torque block costs a dozen inverse dynamics per evaluation
+      Screen(/*none=*/outer == 1 && !constraints_.empty());
       LinearizeTorque(&x);
-      const std::vector<double> x_before = x;
       out.inner_iterations += SolveInner(&x, &message);
       out.outer_iterations = outer;
-      // a round that broke torque where it was not looking is redone from
-      // where it started, with those samples in the problem
-      if (!torque_rows_.empty() && outer < max_outer && ForceUnscreened(x) > 0) {
-        x = x_before;
+      // samples that broke their torque target outside the problem join every later one
+      if (!torque_rows_.empty()) {
         last_tau_ = AllTorques(x);
-        continue;
+        ForceUnscreened();
       }
       worst.clear();
       const double max_g = has_limits ? Measure(x, true, &worst) : -1.0;

@@ -13,8 +13,12 @@
 // To reach peak/limit <= 1 exactly, the loop aims at (1 - m) x limit, m =
 // FitOptions::limit_margin (bounds: moved inside by 0.1 m x range) and stops
 // only when every enforced peak is <= the limit itself and the multipliers are
-// complementary. After each solve the gradient of the
-// inner problem is checked (first-order optimality) and reported when large.
+// complementary. Velocity in exact mode is bounded at the knots and, between
+// them, by one constraint per span on the quadratic's interior maximum (see
+// ConstraintG in alm_solver.cc). The first round leaves torque out when
+// kinematic limits exist; torque samples over their target after any round
+// join every later one. After each solve the gradient of the inner problem
+// is checked (first-order optimality) and reported when large.
 #pragma once
 
 #include <string>

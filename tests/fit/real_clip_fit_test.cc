@@ -1,0 +1,77 @@
+// The alm fit on a real clip (../shared/mocap): the configurations of the
+// thesis experiments converge and are certified.
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "fit/fit.h"
+#include "fit_test_util.h"
+#include "motion/retarget.h"
+#include "robot/mujoco_inverse_dynamics.h"
+
+namespace odori {
+namespace {
+
+using fit_test::Hrp2;
+
+constexpr double kLimitTolerance = 1e-9;  // relative, as the certificate
+
+const JointTrajectory& SalsaLead() {
+  static const JointTrajectory* ref = [] {
+    RetargetOptions options;
+    options.trim_start_s = 0.05;  // the CMU lead-in frames (mocap README)
+    return new JointTrajectory(RetargetFile("../shared/mocap/cmu_60_12_salsa_lead.bvh", Hrp2(), options).trajectory);
+  }();
+  return *ref;
+}
+
+// Every limit the options enable holds on every optimized joint.
+void ExpectConvergedAndCertified(const FitResult& fit, const FitOptions& options) {
+  ASSERT_TRUE(fit.infeasible.empty()) << fit.infeasible.front();
+  EXPECT_TRUE(fit.stats.converged) << fit.stats.message;
+  const std::vector<std::string> optimized = OptimizedJoints(SalsaLead(), options);
+  for (const JointCertificate& jc : fit.certificate.joints) {
+    if (std::find(optimized.begin(), optimized.end(), jc.joint) == optimized.end()) continue;
+    EXPECT_TRUE(jc.angle.met) << jc.joint;
+    EXPECT_LE(jc.velocity.ratio, 1.0 + kLimitTolerance) << jc.joint;
+    if (options.limits.acceleration_limit) EXPECT_LE(jc.acceleration.ratio, 1.0 + kLimitTolerance) << jc.joint;
+    if (options.limits.torque_scale) EXPECT_LE(jc.torque.ratio, 1.0 + kLimitTolerance) << jc.joint;
+  }
+}
+
+TEST(RealClipFitTest, VelocityWithAnActiveAccelerationLimitConverges) {
+  // experiments/thesis/acceleration_v5_a50.yaml (thesis fig. 6.5): spans of
+  // constant acceleration make the velocity parabola a line; the constraint
+  // at its moving vertex jumped there and the fit ended 1.0009x over the
+  // velocity limit after 30 rounds
+  MujocoInverseDynamics dyn(Hrp2());
+  FitOptions options;
+  options.limits.angle_buffer_rad = 0.0;
+  options.limits.velocity_scale = 1.0;
+  options.limits.acceleration_limit = 50.0;
+  options.limits.torque_scale.reset();
+  const FitResult fit = FitTrajectory(SalsaLead(), nullptr, Hrp2(), dyn, options);
+  ExpectConvergedAndCertified(fit, options);
+  double acceleration = 0.0;
+  for (const JointCertificate& jc : fit.certificate.joints) acceleration = std::max(acceleration, jc.acceleration.ratio);
+  EXPECT_GT(acceleration, 0.99);  // the acceleration limit binds
+}
+
+TEST(RealClipFitTest, ArmVelocityAndTorqueLimitsConverge) {
+  // the fit benchmark's case (bench/fit_bench.cc): velocity 0.8, torque 1.0 on the arms
+  MujocoInverseDynamics dyn(Hrp2());
+  FitOptions options;
+  options.joints = {"RARM_JOINT0", "RARM_JOINT1", "RARM_JOINT2", "RARM_JOINT3", "RARM_JOINT4", "RARM_JOINT5",
+                    "LARM_JOINT0", "LARM_JOINT1", "LARM_JOINT2", "LARM_JOINT3", "LARM_JOINT4", "LARM_JOINT5"};
+  options.limits.velocity_scale = 0.8;
+  options.limits.torque_scale = 1.0;
+  const FitResult fit = FitTrajectory(SalsaLead(), nullptr, Hrp2(), dyn, options);
+  ExpectConvergedAndCertified(fit, options);
+  EXPECT_LT(fit.stats.outer_iterations, options.max_outer_iterations);
+}
+
+}  // namespace
+}  // namespace odori
