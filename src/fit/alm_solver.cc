@@ -988,10 +988,11 @@ class AlmProblem : public ceres::EvaluationCallback {
     std::map<std::pair<int, int>, Worst> worst;
     const int max_outer = std::max(1, in_.options->max_outer_iterations);
     for (int outer = 1; outer <= max_outer; ++outer) {
-      // round 1 without torque when kinematic limits exist: they decide most
-      // of it (the start's torque comes from velocities they remove), and a
-      // torque block costs a dozen inverse dynamics per evaluation
-      Screen(/*none=*/outer == 1 && !constraints_.empty());
+      // from a cold start, round 1 without torque when kinematic limits
+      // exist: they decide most of it (the start's torque comes from
+      // velocities they remove), and a torque block costs a dozen inverse
+      // dynamics per evaluation
+      Screen(/*none=*/outer == 1 && !in_.warm_start && !constraints_.empty());
       LinearizeTorque(&x);
       out.inner_iterations += SolveInner(&x, &message);
       out.outer_iterations = outer;

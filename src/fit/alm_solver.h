@@ -15,9 +15,9 @@
 // only when every enforced peak is <= the limit itself and the multipliers are
 // complementary. Velocity in exact mode is bounded at the knots and, between
 // them, by one constraint per span on the quadratic's interior maximum (see
-// ConstraintG in alm_solver.cc). The first round leaves torque out when
-// kinematic limits exist; torque samples over their target after any round
-// join every later one. After each solve the gradient of the inner problem
+// ConstraintG in alm_solver.cc). From a cold start the first round leaves
+// torque out when kinematic limits exist; torque samples over their target
+// after any round join every later one. After each solve the gradient of the inner problem
 // is checked (first-order optimality) and reported when large.
 #pragma once
 
@@ -43,6 +43,9 @@ struct AlmInput {
   const FitOptions* options = nullptr;
   // false: only the angle bounds (an unconstrained fit within the range).
   bool enforce_limits = true;
+  // true: x0 is a certified spline (refinement), so every limit is in the
+  // problem from the first round; false: x0 is the unconstrained fit.
+  bool warm_start = false;
 };
 
 struct AlmOutput {

@@ -146,6 +146,7 @@ FitResult FitTrajectory(const JointTrajectory& reference, const HandTargets* han
     input.dynamics = &dynamics;
     input.options = &options;
     input.enforce_limits = options.solver == SolverKind::kAlm;
+    input.warm_start = start != nullptr;
     fit_internal::AlmOutput out = fit_internal::SolveAlm(input, layout, layout.StartValues());
     result.spline = layout.ToSpline(out.x);
     result.stats.outer_iterations = out.outer_iterations;

@@ -1,5 +1,5 @@
 // The alm fit on a real clip (../shared/mocap): the configurations of the
-// thesis experiments converge and are certified.
+// thesis experiments converge and are certified, and refinement helps.
 #include <algorithm>
 #include <string>
 #include <vector>
@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "fit/fit.h"
+#include "fit/refine.h"
 #include "fit_test_util.h"
 #include "motion/retarget.h"
 #include "robot/mujoco_inverse_dynamics.h"
@@ -71,6 +72,34 @@ TEST(RealClipFitTest, ArmVelocityAndTorqueLimitsConverge) {
   const FitResult fit = FitTrajectory(SalsaLead(), nullptr, Hrp2(), dyn, options);
   ExpectConvergedAndCertified(fit, options);
   EXPECT_LT(fit.stats.outer_iterations, options.max_outer_iterations);
+}
+
+}  // namespace
+}  // namespace odori
+
+namespace odori {
+namespace {
+
+TEST(RealClipFitTest, BothRefinementLevelsLowerTheDemoErrorWithTorqueLimits) {
+  // builtin:demo with the default limits (velocity 1.0, torque 1.0) and two
+  // levels: a warm start from the certified base keeps torque in the problem
+  // from the first round (without it the level-2 refit pushed torque to
+  // 3x and was rejected)
+  MujocoInverseDynamics dyn(Hrp2());
+  const RetargetResult demo = MakeDemoDance(Hrp2(), RetargetOptions());
+  const FitOptions options;
+  const FitResult base = FitTrajectory(demo.trajectory, &demo.hands, Hrp2(), dyn, options);
+  ASSERT_TRUE(base.certificate.all_met);
+  const RefineResult refined = Refine(demo.trajectory, &demo.hands, Hrp2(), dyn, options, RefineOptions(), base);
+  ASSERT_EQ(refined.levels.size(), 2u);
+  double rms = base.stats.rms_error_rad;
+  for (const RefineLevel& level : refined.levels) {
+    EXPECT_TRUE(level.accepted) << "level " << level.level << ": " << level.note;
+    EXPECT_LT(level.rms_error_after_rad, 0.95 * rms) << "level " << level.level;  // clearly lower
+    rms = level.rms_error_after_rad;
+  }
+  EXPECT_TRUE(refined.fit.certificate.all_met);
+  EXPECT_TRUE(refined.fit.infeasible.empty());
 }
 
 }  // namespace
