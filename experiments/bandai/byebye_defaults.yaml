@@ -5,16 +5,18 @@ name: bandai_byebye_defaults
 description: >-
   Two-hand waving (bandai1_byebye_happy_001, 7.3 s) with every default limit and two refinement
   levels: a short clip whose fast waves the velocity and torque limits must slow down. Expected
-  pass, measured on the full clip (odori run --no-render): every limit certified, RMS error
-  0.156 rad at level 0, 0.144 after level 1 and level 2, and the replay completes with every joint
-  at most 0.39 of its stop threshold. It used to trip the left wrist yaw (LARM_JOINT4) stop at
-  1.245 s; the retargeting now keeps the wrist yaw from winding near a straight elbow (1.3 % of
-  its samples were outside the range, now none).
-expect: pass
+  fail, measured on the full clip (odori run --no-render): every limit is certified and the RMS
+  error falls from 0.156 rad (level 0) to 0.144 (level 1) and 0.132 (level 2), but at t = 1.255 s
+  the left wrist yaw (LARM_JOINT4) trips the 2%-of-range stop (0.070 rad > 0.064 rad) with no
+  contact: its position servo saturates at the 13.9 N m effort limit while the fit's inverse
+  dynamics torque stays at most 0.60 of it. A PD servo without torque feedforward needs more than
+  the inverse dynamics torque to follow the level-2 spline's accelerations on this light link;
+  an acceleration limit (off by default) is the knob for it.
+expect: fail
 motion:
   source: ../../../shared/mocap/bandai1_byebye_happy_001.bvh
   duration_s: null
 
-# CI's --quick run uses 2 s of the clip (the full clip takes about 10 s)
+# CI's --quick run uses the whole 7.3 s clip (about 10 s)
 quick:
-  duration_s: 2
+  duration_s: 8
