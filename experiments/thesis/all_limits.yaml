@@ -5,10 +5,9 @@ description: >-
   What the thesis could not do (ch. 7: "the method that limits both velocity and force
   simultaneously and effectively is yet to be found"): angle (5 deg buffer), velocity 1.0x (exact
   span peaks) and torque 1.0x (mj_inverse at every 200 Hz sample) together on the salsa, every
-  limit certified. Expected fail, measured on the full clip (odori run --no-render): the fit does
-  not fully converge: it ends infeasible (RARM_JOINT0 velocity 1.0001x, a LARM_JOINT3 control point
-  outside the buffered range; reported, not passed), and near t = 1.88 s the right wrist hits the
-  waist (contact BODY-RARM_LINK5, then RARM_LINK4 and LARM_LINK4) and the blocked RARM_JOINT2 trips
+  limit certified. Expected fail, measured on the full clip (odori run --no-render): the fit
+  converges in 8 rounds with every limit certified (velocity and torque peaks both at 1.000x),
+  but near t = 1.88 s the right wrist hits the waist (contact BODY-RARM_LINK5, then RARM_LINK4 and LARM_LINK4) and the blocked RARM_JOINT2 trips
   the 2%-of-range stop at about 1.9 s: the fit has no self-collision constraint, and the dancer's
   hands pass where HRP-2's wide waist is.
 expect: fail
