@@ -30,7 +30,14 @@ constexpr int kInnerIterations = 100;  // Ceres iterations per round (inexact in
 // multiplier may remain on a constraint up to 1e-4 of its target inside it
 // (IPOPT's default compl_inf_tol); 1e-6 cost rounds that moved nothing.
 constexpr double kStopComplementarity = 1e-4;
-constexpr double kStopFraction = 0.05;         // of the margin: how close to the targets
+// How far past the targets (in units of the margin) the stop allows: the
+// targets sit the margin inside the limits, so half of it still leaves every
+// peak below (1 - m/2) x limit; the stop also demands every peak <= limit.
+// 0.05 cost two rounds that moved RMS in the sixth digit. A refinement refit
+// (warm start) keeps 0.05: it is accepted only when its error does not rise
+// above its start's, which the looser stop left to chance.
+constexpr double kStopFraction = 0.5;
+constexpr double kStopFractionWarm = 0.05;
 constexpr double kStallRatio = 0.99;           // a round that kept this much of the violation made no progress
 constexpr double kStallMuFactor = 1e-4;        // penalty relaxation after a stall
 constexpr double kBoundTouch = 1e-12;  // |x - bound| counted as on the bound [rad]
@@ -1006,7 +1013,7 @@ class AlmProblem : public ceres::EvaluationCallback {
       // done: every enforced peak within its limit, the targets (inside by the
       // margin) met to kStopFraction of the margin, and the multipliers
       // complementary (first-order optimal)
-      const double close = kStopFraction * in_.options->limit_margin;
+      const double close = (in_.warm_start ? kStopFractionWarm : kStopFraction) * in_.options->limit_margin;
       if (worst.empty() && max_g <= close && complementarity_ <= kStopComplementarity) {
         out.converged = true;
         break;
