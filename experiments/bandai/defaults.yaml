@@ -6,12 +6,10 @@ name: bandai_defaults
 description: >-
   Every default limit (angle 5 deg buffer, velocity 1.0x exact, torque 1.0x at every sample) with
   two refinement levels on the Bandai dance: the configuration a user would ship, on a 30 Hz clip
-  of another skeleton dialect. Expected fail, measured with --quick (9-11 s): every limit is
-  certified and both levels are kept (RMS 0.030 -> 0.021 -> 0.018 rad), but at t = 1.93 s into the window
-  the left wrist yaw (LARM_JOINT4) trips the 2%-of-range stop with no contact: its position servo
-  saturates at the 13.9 N m effort limit following the refined spline's accelerations, as in
-  byebye_defaults.
-expect: fail
+  of another skeleton dialect. Expected pass, measured with --quick (9-11 s): every limit is
+  certified, both levels are kept (RMS 0.030 -> 0.021 -> 0.018 rad) and the replay completes with
+  every joint at most 0.63 of its stop threshold.
+expect: pass
 motion:
   source: ../../../shared/mocap/bandai1_dance-short_normal_001.bvh
   trim_start_s: 9.0

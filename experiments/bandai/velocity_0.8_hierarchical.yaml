@@ -4,8 +4,13 @@
 # 9 s are used (--quick: 9-13 s).
 name: bandai_velocity_0.8_hierarchical
 description: >-
-  Thesis fig. 6.4 on the Bandai dance: velocity 0.8x with two refinement levels, no force limit; the replay decides whether the servos keep up.
-expect: pass
+  Thesis fig. 6.4 on the Bandai dance: velocity 0.8x with two refinement levels, no force limit;
+  the replay decides whether the servos keep up. Expected fail, measured with --quick (9-13 s):
+  both levels are kept (RMS 0.232 -> 0.209 -> 0.201 rad), and at t = 2.455 s the left wrist yaw
+  (LARM_JOINT4) reaches its 2%-of-range stop by a hair (0.06423 rad, 1.00002 of the threshold),
+  the servo saturation byebye_defaults shows, here on a knife edge:
+  a change that moves this fit slightly can flip the verdict.
+expect: fail
 motion:
   source: ../../../shared/mocap/bandai1_dance-short_normal_001.bvh
   trim_start_s: 9.0

@@ -26,6 +26,10 @@ constexpr double kMuGrowth = 10.0;     // when the violation did not fall by kMu
 constexpr double kMuProgress = 0.25;
 constexpr double kMuMax = 1e12;
 constexpr int kInnerIterations = 100;  // Ceres iterations per round (inexact inner solves stalled the loop)
+// A refinement refit (warm start) at T/2 or T/4 needs more: at 100 its inner
+// solves never converged, the penalty climbed to 1e12 and the salsa's level-2
+// refits were rejected; at 300 both levels are kept on both CMU clips.
+constexpr int kInnerIterationsWarm = 300;
 // max min(lambda, -g) over the normalized constraints at the stop: a
 // multiplier may remain on a constraint up to 1e-4 of its target inside it
 // (IPOPT's default compl_inf_tol); 1e-6 cost rounds that moved nothing.
@@ -962,7 +966,7 @@ class AlmProblem : public ceres::EvaluationCallback {
     so.use_nonmonotonic_steps = nonmonotonic_;
     so.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
     so.num_threads = 1;  // the callback parallelizes the expensive terms deterministically
-    so.max_num_iterations = kInnerIterations;
+    so.max_num_iterations = in_.warm_start ? kInnerIterationsWarm : kInnerIterations;
     // tight: the constraint terms are tiny next to the data term near the end
     so.function_tolerance = 1e-16;
     so.gradient_tolerance = 1e-10;
