@@ -17,6 +17,7 @@
 #include "fit/torque_jacobian.h"
 #include "spline/basis.h"
 #include "spline/sample_weights.h"
+#include "spline/spline_extrema.h"
 
 namespace odori::fit_internal {
 namespace {
@@ -162,21 +163,13 @@ struct SpanConstraint {
   double target = 0.0;  // (1 - margin) limit, what the loop aims at
 };
 
-// Where |q̇| peaks on a span with control points p: at an end or at the
-// parabola's vertex u* = -c2 / (3 c3) (as in spline/spline_extrema.h) when
-// that lies inside the span.
-double VelocityPeakParameter(const std::array<double, 4>& p) {
-  auto speed = [&p](double u) {
-    const BasisWeights w = CubicBasis(u);
-    return std::abs(w.db[0] * p[0] + w.db[1] * p[1] + w.db[2] * p[2] + w.db[3] * p[3]);
-  };
-  double best = speed(1.0) > speed(0.0) ? 1.0 : 0.0;
-  const double den = -p[0] + 3.0 * p[1] - 3.0 * p[2] + p[3];
-  if (den != 0.0) {
-    const double u = -(p[0] - 2.0 * p[1] + p[2]) / den;
-    if (u > 0.0 && u < 1.0 && speed(u) > speed(best)) best = u;
-  }
-  return best;
+// Basis coefficients of a point constraint: d^order q / dt^order (u) = k . p.
+std::array<double, 4> PointCoefficients(const SpanConstraint& c, double knot_period_s) {
+  const BasisWeights w = CubicBasis(c.u);
+  const double scale = c.order == 1 ? 1.0 / knot_period_s : 1.0 / (knot_period_s * knot_period_s);
+  std::array<double, 4> k{};
+  for (int i = 0; i < 4; ++i) k[i] = (c.order == 1 ? w.db[i] : w.ddb[i]) * scale;
+  return k;
 }
 
 // Normalized value g (<= 0 when met) of a constraint for control points p,
@@ -221,10 +214,7 @@ double ConstraintG(const SpanConstraint& c, const std::array<double, 4>& p, doub
     }
     return (s * b1 - bump - t) / t;
   }
-  const BasisWeights w = CubicBasis(c.u);
-  const double scale = c.order == 1 ? 1.0 / knot_period_s : 1.0 / (knot_period_s * knot_period_s);
-  std::array<double, 4> k{};
-  for (int i = 0; i < 4; ++i) k[i] = (c.order == 1 ? w.db[i] : w.ddb[i]) * scale;
+  const std::array<double, 4> k = PointCoefficients(c, knot_period_s);
   const double value = k[0] * p[0] + k[1] * p[1] + k[2] * p[2] + k[3] * p[3];
   if (gradient)
     for (int i = 0; i < 4; ++i) (*gradient)[i] = (value >= 0.0 ? 1.0 : -1.0) * k[i] / t;
@@ -235,12 +225,14 @@ double ConstraintG(const SpanConstraint& c, const std::array<double, 4>& p, doub
 // constraint, the exact peak of |q̇| over the span for an interior one;
 // u: where.
 double ConstraintPeak(const SpanConstraint& c, const std::array<double, 4>& p, double knot_period_s, double* u) {
-  *u = c.interior ? VelocityPeakParameter(p) : c.u;
-  const BasisWeights w = CubicBasis(*u);
-  const double scale = c.order == 1 ? 1.0 / knot_period_s : 1.0 / (knot_period_s * knot_period_s);
-  double value = 0.0;
-  for (int i = 0; i < 4; ++i) value += (c.order == 1 ? w.db[i] : w.ddb[i]) * scale * p[i];
-  return std::abs(value);
+  if (c.interior) {
+    const SpanPolynomial poly = SpanCoefficients(p[0], p[1], p[2], p[3]);
+    *u = VelocityPeakU(poly);
+    return std::abs(poly.DerivativeU(*u)) / knot_period_s;
+  }
+  *u = c.u;
+  const std::array<double, 4> k = PointCoefficients(c, knot_period_s);
+  return std::abs(k[0] * p[0] + k[1] * p[1] + k[2] * p[2] + k[3] * p[3]);
 }
 
 // Augmented Lagrangian residuals sqrt(mu) max(0, g + lambda/mu) of the

@@ -54,28 +54,6 @@ void ValidateOptions(const JointTrajectory& reference, const FitOptions& options
     throw std::invalid_argument("fit.hand.weight = " + Num(options.hand.weight) + " must be >= 0");
 }
 
-// RMS and max of q - θ over the optimized joints and every reference sample.
-void TrackingError(const JointTrajectory& reference, const CubicSpline& spline, const std::vector<std::string>& joints,
-                   FitStats* stats) {
-  const std::vector<SampleWeight> w =
-      ComputeSampleWeights(spline, reference.t0_s, reference.rate_hz, reference.num_samples());
-  const Eigen::MatrixXd q = EvaluateSamples(spline, w, Derivative::kValue);
-  double sum = 0.0, worst = 0.0;
-  long count = 0;
-  for (const std::string& name : joints) {
-    const int col = reference.JointIndex(name), j = spline.JointIndex(name);
-    if (col < 0 || j < 0) continue;
-    for (int n = 0; n < reference.num_samples(); ++n) {
-      const double e = q(n, j) - reference.angles(n, col);
-      sum += e * e;
-      worst = std::max(worst, std::abs(e));
-      ++count;
-    }
-  }
-  stats->rms_error_rad = count > 0 ? std::sqrt(sum / count) : 0.0;
-  stats->max_error_rad = worst;
-}
-
 const char* SolverName(SolverKind kind) {
   switch (kind) {
     case SolverKind::kAlm: return "alm";
@@ -86,6 +64,28 @@ const char* SolverName(SolverKind kind) {
 }
 
 }  // namespace
+
+TrackingErrors MeasureTrackingErrors(const JointTrajectory& reference, const CubicSpline& spline,
+                                     const std::vector<std::string>& joints) {
+  const std::vector<SampleWeight> w =
+      ComputeSampleWeights(spline, reference.t0_s, reference.rate_hz, reference.num_samples());
+  const Eigen::MatrixXd q = EvaluateSamples(spline, w, Derivative::kValue);
+  double sum = 0.0;
+  long count = 0;
+  TrackingErrors errors;
+  for (const std::string& name : joints) {
+    const int col = reference.JointIndex(name), j = spline.JointIndex(name);
+    if (col < 0 || j < 0) continue;
+    for (int n = 0; n < reference.num_samples(); ++n) {
+      const double e = q(n, j) - reference.angles(n, col);
+      sum += e * e;
+      errors.max_rad = std::max(errors.max_rad, std::abs(e));
+      ++count;
+    }
+  }
+  errors.rms_rad = count > 0 ? std::sqrt(sum / count) : 0.0;
+  return errors;
+}
 
 std::vector<std::string> OptimizedJoints(const JointTrajectory& reference, const FitOptions& options) {
   std::vector<std::string> out;
@@ -184,7 +184,9 @@ FitResult FitTrajectory(const JointTrajectory& reference, const HandTargets* han
       result.stats.converged = false;
     }
   }
-  TrackingError(reference, result.spline, optimized_names, &result.stats);
+  const TrackingErrors errors = MeasureTrackingErrors(reference, result.spline, optimized_names);
+  result.stats.rms_error_rad = errors.rms_rad;
+  result.stats.max_error_rad = errors.max_rad;
   result.stats.solve_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
   return result;

@@ -60,4 +60,13 @@ FitResult FitTrajectory(const JointTrajectory& reference, const HandTargets* han
 // The joints the fit optimizes: options.joints, or every joint but the hands.
 std::vector<std::string> OptimizedJoints(const JointTrajectory& reference, const FitOptions& options);
 
+// RMS and max of q - θ [rad] over `joints` (by name, in both) and every
+// reference sample.
+struct TrackingErrors {
+  double rms_rad = 0.0;
+  double max_rad = 0.0;
+};
+TrackingErrors MeasureTrackingErrors(const JointTrajectory& reference, const CubicSpline& spline,
+                                     const std::vector<std::string>& joints);
+
 }  // namespace odori

@@ -48,23 +48,12 @@ void Widen(PointRange* r, int min_points, int num_points) {
   if (r->last > num_points - 1 - kTiedGroup) r->last = num_points - 1;
 }
 
-// RMS and max of q - θ over `joints` and every reference sample
+// RMS and max of q - θ over `joints` into the level record's fields
 void Errors(const JointTrajectory& reference, const CubicSpline& spline, const std::vector<std::string>& joints,
             double* rms, double* max) {
-  double sum = 0.0, worst = 0.0;
-  long count = 0;
-  for (const std::string& name : joints) {
-    const int col = reference.JointIndex(name), j = spline.JointIndex(name);
-    if (col < 0 || j < 0) continue;
-    for (int n = 0; n < reference.num_samples(); ++n) {
-      const double e = spline.Value(j, reference.time(n)) - reference.angles(n, col);
-      sum += e * e;
-      worst = std::max(worst, std::abs(e));
-      ++count;
-    }
-  }
-  *rms = count > 0 ? std::sqrt(sum / count) : 0.0;
-  *max = worst;
+  const TrackingErrors errors = MeasureTrackingErrors(reference, spline, joints);
+  *rms = errors.rms_rad;
+  *max = errors.max_rad;
 }
 
 // the limits of `before` that hold and are broken in `after`

@@ -36,20 +36,22 @@ void ConsiderValue(const CubicSpline& spline, int span, double u, double q, bool
 
 }  // namespace
 
-Peak SpanVelocityPeak(const CubicSpline& spline, int joint, int span) {
-  const SpanPolynomial poly = SpanCoefficients(spline, joint, span);
-  const double inv_t = 1.0 / spline.knot_period_s();
+double VelocityPeakU(const SpanPolynomial& poly) {
   // endpoints: thesis eq. (3.16) at u = 0, and its mirror at u = 1
-  Peak best = MakePeak(spline, span, 0.0, poly.DerivativeU(0.0) * inv_t);
-  Consider(MakePeak(spline, span, 1.0, poly.DerivativeU(1.0) * inv_t), &best);
+  double best = std::abs(poly.DerivativeU(1.0)) > std::abs(poly.DerivativeU(0.0)) ? 1.0 : 0.0;
   // the parabola's vertex, where d2q/du2 = 2 c2 + 6 c3 u = 0
   if (poly.c3 != 0.0) {
     const double u_star = -poly.c2 / (3.0 * poly.c3);
-    if (u_star > 0.0 && u_star < 1.0) {
-      Consider(MakePeak(spline, span, u_star, poly.DerivativeU(u_star) * inv_t), &best);
-    }
+    if (u_star > 0.0 && u_star < 1.0 && std::abs(poly.DerivativeU(u_star)) > std::abs(poly.DerivativeU(best)))
+      best = u_star;
   }
   return best;
+}
+
+Peak SpanVelocityPeak(const CubicSpline& spline, int joint, int span) {
+  const SpanPolynomial poly = SpanCoefficients(spline, joint, span);
+  const double u = VelocityPeakU(poly);
+  return MakePeak(spline, span, u, poly.DerivativeU(u) / spline.knot_period_s());
 }
 
 Peak SpanAccelerationPeak(const CubicSpline& spline, int joint, int span) {

@@ -8,6 +8,7 @@
 #pragma once
 
 #include "spline/cubic_spline.h"
+#include "spline/span_polynomial.h"
 
 namespace odori {
 
@@ -28,6 +29,10 @@ struct ValueRange {
   double min = 0.0, max = 0.0;  // [rad]
   double min_time_s = 0.0, max_time_s = 0.0;
 };
+
+// Local time u in [0, 1] where |dq/du| of a span peaks: an end or the
+// parabola's interior vertex u* = -c2 / (3 c3); ties keep the earlier.
+double VelocityPeakU(const SpanPolynomial& poly);
 
 // Exact max |q̇| on span `span` of joint `joint` (endpoints and the parabola's
 // vertex). @pre valid joint and span (std::out_of_range otherwise).

@@ -38,8 +38,12 @@ void ExpectConvergedAndCertified(const FitResult& fit, const FitOptions& options
     if (std::find(optimized.begin(), optimized.end(), jc.joint) == optimized.end()) continue;
     EXPECT_TRUE(jc.angle.met) << jc.joint;
     EXPECT_LE(jc.velocity.ratio, 1.0 + kLimitTolerance) << jc.joint;
-    if (options.limits.acceleration_limit) EXPECT_LE(jc.acceleration.ratio, 1.0 + kLimitTolerance) << jc.joint;
-    if (options.limits.torque_scale) EXPECT_LE(jc.torque.ratio, 1.0 + kLimitTolerance) << jc.joint;
+    if (options.limits.acceleration_limit) {
+      EXPECT_LE(jc.acceleration.ratio, 1.0 + kLimitTolerance) << jc.joint;
+    }
+    if (options.limits.torque_scale) {
+      EXPECT_LE(jc.torque.ratio, 1.0 + kLimitTolerance) << jc.joint;
+    }
   }
 }
 
