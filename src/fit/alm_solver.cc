@@ -890,22 +890,19 @@ class AlmProblem : public ceres::EvaluationCallback {
   }
 
   // Torque samples that broke their target in last_tau_ without being in the
-  // last problem: they join every later problem. Returns how many.
-  int ForceUnscreened() {
+  // last problem: they join every later problem.
+  void ForceUnscreened() {
     std::vector<bool> in_problem(torque_data_.size(), false);
     for (int i : active_) in_problem[i] = true;
-    int added = 0;
     for (size_t i = 0; i < torque_data_.size(); ++i) {
       if (in_problem[i] || forced_[i]) continue;
       const int g = torque_data_[i]->grid_index;
       for (const TorqueRow& row : torque_rows_)
         if (std::abs(last_tau_(g, row.robot_index)) > row.target) {
           forced_[i] = true;
-          ++added;
           break;
         }
     }
-    return added;
   }
 
   // Torque samples in the next Ceres problem: near their limit, with a
