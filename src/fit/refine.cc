@@ -81,30 +81,86 @@ std::string BrokenLimits(const Certificate& before, const Certificate& after) {
   return out.str();
 }
 
-}  // namespace
+// The certificate of spans first_span..last_span of `spline` alone, every
+// joint: a spline of just their control points, whose 200 Hz torque grid is
+// the whole spline's where the span boundaries fall on it.
+Certificate SpanCertificate(const CubicSpline& spline, int first_span, int last_span, const RobotModel& robot,
+                            InverseDynamics& dynamics, const LimitOptions& limits, double rate_hz) {
+  const CubicSpline part(spline.t0_s() + first_span * spline.knot_period_s(), spline.knot_period_s(),
+                         spline.joint_names(), spline.control_points().middleRows(first_span, last_span - first_span + 4));
+  return CertifySpline(part, robot, dynamics, limits, rate_hz);
+}
 
-double FeasibleBlendStep(const CubicSpline& base, const Certificate& base_certificate, const CubicSpline& refit,
-                         const RobotModel& robot, InverseDynamics& dynamics, const LimitOptions& limits,
-                         double rate_hz, CubicSpline* blend, Certificate* blend_certificate) {
-  constexpr int kBisectionSteps = 12;  // step resolution 2^-12
-  double feasible = 0.0, infeasible = 1.0;
-  *blend = base;
-  *blend_certificate = base_certificate;
-  for (int step = 0; step < kBisectionSteps; ++step) {
-    const double alpha = 0.5 * (feasible + infeasible);
-    CubicSpline candidate = base;
-    candidate.mutable_control_points() =
-        base.control_points() + alpha * (refit.control_points() - base.control_points());
-    Certificate certificate = CertifySpline(candidate, robot, dynamics, limits, rate_hz);
-    if (BrokenLimits(base_certificate, certificate).empty()) {
-      feasible = alpha;
-      *blend = std::move(candidate);
-      *blend_certificate = std::move(certificate);
-    } else {
-      infeasible = alpha;
+// true when `after` meets every limit `before` meets and peaks no higher on the others
+bool KeepsLimits(const Certificate& before, const Certificate& after) {
+  for (std::size_t j = 0; j < after.joints.size() && j < before.joints.size(); ++j) {
+    const JointCertificate& a = after.joints[j];
+    const JointCertificate& b = before.joints[j];
+    const std::pair<const LimitCheck&, const LimitCheck&> checks[] = {
+        {b.angle, a.angle}, {b.velocity, a.velocity}, {b.acceleration, a.acceleration}, {b.torque, a.torque}};
+    for (const auto& [was, now] : checks) {
+      if (!was.enabled) continue;
+      if (was.met ? !now.met : now.peak > was.peak) return false;
     }
   }
-  return feasible;
+  return true;
+}
+
+// Splits each window into pieces of at least `min_points` control points.
+std::vector<RefineWindow> Pieces(const std::vector<RefineWindow>& windows, int min_points) {
+  std::vector<RefineWindow> pieces;
+  for (const RefineWindow& w : windows) {
+    const int n = std::max(1, w.free_control_points / std::max(1, min_points));
+    for (int c = 0; c < n; ++c) {
+      RefineWindow piece = w;
+      piece.first_control_point = w.first_control_point + w.free_control_points * c / n;
+      piece.last_control_point = w.first_control_point + w.free_control_points * (c + 1) / n - 1;
+      piece.free_control_points = piece.last_control_point - piece.first_control_point + 1;
+      pieces.push_back(piece);
+    }
+  }
+  return pieces;
+}
+
+}  // namespace
+
+CubicSpline BlendPieces(const CubicSpline& base, const CubicSpline& refit, const std::vector<RefineWindow>& windows,
+                        int min_piece_points, const RobotModel& robot, InverseDynamics& dynamics,
+                        const LimitOptions& limits, double rate_hz, std::vector<double>* steps) {
+  constexpr int kBisectionSteps = 12;  // step resolution 2^-12
+  CubicSpline blend = base;
+  steps->clear();
+  for (const RefineWindow& piece : Pieces(windows, min_piece_points)) {
+    const int j = base.JointIndex(piece.joint);
+    // spans the piece's control points touch (span k uses p_k..p_k+3)
+    const int first_span = std::max(0, piece.first_control_point - 3);
+    const int last_span = std::min(base.num_spans() - 1, piece.last_control_point);
+    const Certificate before = SpanCertificate(blend, first_span, last_span, robot, dynamics, limits, rate_hz);
+    const auto from = base.control_points().block(piece.first_control_point, j, piece.free_control_points, 1);
+    const auto to = refit.control_points().block(piece.first_control_point, j, piece.free_control_points, 1);
+    // the blend with this piece at step alpha, if it keeps the limits
+    auto try_step = [&](double alpha) {
+      CubicSpline candidate = blend;
+      candidate.mutable_control_points().block(piece.first_control_point, j, piece.free_control_points, 1) =
+          from + alpha * (to - from);
+      const bool keeps = KeepsLimits(
+          before, SpanCertificate(candidate, first_span, last_span, robot, dynamics, limits, rate_hz));
+      if (keeps) blend = std::move(candidate);
+      return keeps;
+    };
+    double feasible = 0.0;
+    if (try_step(1.0)) {
+      feasible = 1.0;
+    } else {
+      double infeasible = 1.0;
+      for (int step = 0; step < kBisectionSteps; ++step) {
+        const double alpha = 0.5 * (feasible + infeasible);
+        (try_step(alpha) ? feasible : infeasible) = alpha;
+      }
+    }
+    steps->push_back(feasible);
+  }
+  return blend;
 }
 
 std::vector<RefineWindow> MapWindows(const std::vector<JointInterval>& errors,
@@ -213,31 +269,42 @@ RefineResult Refine(const JointTrajectory& reference, const HandTargets* hands, 
     }
     Errors(reference, start.spline, joints, &record.rms_error_before_rad, &record.max_error_before_rad);
 
-    // local re-optimization; the fit enforces every limit on every touched span
-    FitResult refined = FitTrajectory(reference, hands, robot, dynamics, options, &start);
+    // local re-optimization of the kinematic limits (angle, velocity,
+    // acceleration), then the torque limit by blending: the refit with torque
+    // in the augmented Lagrangian did not converge at T/4 (salsa lead: 300 s,
+    // penalty at 1e10, still 30% over), because q̈, so τ, grows like 1/T^2
+    FitOptions kinematic = options;
+    kinematic.limits.torque_scale.reset();
+    FitResult refined = FitTrajectory(reference, hands, robot, dynamics, kinematic, &start);
+    refined.certificate = CertifySpline(refined.spline, robot, dynamics, options.limits, reference.rate_hz);
     Errors(reference, refined.spline, joints, &record.rms_error_after_rad, &record.max_error_after_rad);
 
     // keep it only when no limit is lost and the error did not rise; a refit
-    // that broke a limit is blended back towards the (certified) subdivided
-    // base as far as needed, since the ALM can end a hair over a limit
+    // that broke a limit (torque, or a hair over a kinematic limit, where the
+    // ALM ends) is blended back towards the certified subdivided base piece by
+    // piece, as far as each piece's spans keep every limit
     std::string broken = BrokenLimits(current.certificate, refined.certificate);
     if (!broken.empty()) {
-      CubicSpline blend;
-      Certificate blend_certificate;
-      const double alpha = FeasibleBlendStep(start.spline, current.certificate, refined.spline, robot, dynamics,
-                                             options.limits, reference.rate_hz, &blend, &blend_certificate);
-      if (alpha > 0.0) {
-        std::ostringstream msg;
-        msg << "refit broke " << broken << "; blended back to step " << alpha << " towards it";
-        record.note = msg.str();
+      std::vector<double> steps;
+      CubicSpline blend = BlendPieces(start.spline, refined.spline, record.windows, refine.min_window_control_points,
+                                      robot, dynamics, options.limits, reference.rate_hz, &steps);
+      Certificate blend_certificate = CertifySpline(blend, robot, dynamics, options.limits, reference.rate_hz);
+      const std::string still = BrokenLimits(current.certificate, blend_certificate);
+      const long whole = std::count(steps.begin(), steps.end(), 1.0);
+      const long kept = std::count(steps.begin(), steps.end(), 0.0);
+      std::ostringstream msg;
+      msg << "refit broke " << broken << "; blended back piece by piece: " << whole << " of " << steps.size()
+          << " pieces whole, " << steps.size() - whole - kept << " partly, " << kept << " not at all";
+      record.note = msg.str();
+      if (still.empty()) {
         refined.spline = std::move(blend);
         refined.certificate = std::move(blend_certificate);
         refined.infeasible = current.infeasible;
         Errors(reference, refined.spline, joints, &record.rms_error_after_rad, &record.max_error_after_rad);
         refined.stats.rms_error_rad = record.rms_error_after_rad;
         refined.stats.max_error_rad = record.max_error_after_rad;
-        broken.clear();
       }
+      broken = still;
     }
     if (!broken.empty()) {
       record.accepted = false;

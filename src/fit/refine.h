@@ -52,7 +52,9 @@ struct RefineResult {
 };
 
 // Refines `base` (the level-0 fit of `reference`). Every limit of `options`
-// is enforced on every span the freed control points touch.
+// is enforced on every span the freed control points touch: angle, velocity
+// and acceleration in the re-fit, torque (and any kinematic peak the re-fit
+// left a hair over) by BlendPieces towards the re-fit.
 //
 // Level L = 1 .. refine.levels: flag intervals (error detector on the current
 // spline, plus density intervals of level >= L from the raw reference at the
@@ -81,16 +83,18 @@ std::vector<RefineWindow> MapWindows(const std::vector<JointInterval>& errors,
                                      const std::vector<JointInterval>& density, const CubicSpline& fine,
                                      int min_window_control_points);
 
-// The largest step alpha in [0, 1] (bisection to 2^-12) from `base`, which
-// meets the limits its certificate says it meets, towards `refit`, such that
-// the blend base + alpha (refit - base) of control points breaks none of them.
-// Angle, velocity and acceleration limits are convex in the control points,
-// so their feasible steps form an interval from 0; torque is checked by the
-// same certificate at each step, and the blend's certificate is returned with
-// it. The squared error is convex too: blending towards a refit that lowered
-// it lowers it. Returns 0 (blend = base) when no step is feasible.
-double FeasibleBlendStep(const CubicSpline& base, const Certificate& base_certificate, const CubicSpline& refit,
-                         const RobotModel& robot, InverseDynamics& dynamics, const LimitOptions& limits,
-                         double rate_hz, CubicSpline* blend, Certificate* blend_certificate);
+// Blends `refit` into `base` (same knot period and layout) piece by piece:
+// each window is split into pieces of at least `min_piece_points` control
+// points, and each piece, in order, takes the largest step alpha in [0, 1]
+// (1, else bisection to 2^-12) from base towards refit such that the spans
+// its control points touch keep every limit they met (and peak no higher on
+// those they did not), certified on those spans with every joint and the
+// pieces before it in place. Angle, velocity and acceleration are convex in
+// the control points, so their feasible steps form an interval from 0;
+// torque is checked the same way. `steps` gets each piece's alpha. Control
+// points outside the windows are base's, bit for bit.
+CubicSpline BlendPieces(const CubicSpline& base, const CubicSpline& refit, const std::vector<RefineWindow>& windows,
+                        int min_piece_points, const RobotModel& robot, InverseDynamics& dynamics,
+                        const LimitOptions& limits, double rate_hz, std::vector<double>* steps);
 
 }  // namespace odori

@@ -1,5 +1,6 @@
 #include "fit/refine.h"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -190,34 +191,88 @@ TEST_F(RefineTest, NothingFlaggedLeavesTheFitAlone) {
   EXPECT_TRUE(refined.fit.spline.control_points() == base.spline.control_points());
 }
 
-TEST_F(RefineTest, BlendStepRecoversTheLimitARefitBroke) {
-  // base: the certified fit of a slow motion; refit: the same spline with a
-  // control point pushed so far that its velocity breaks the limit
+TEST_F(RefineTest, BlendPiecesHoldsTheLimitsARefitBrokeOnlyWhereItBrokeThem) {
+  // base: the certified fit of a slow motion at T = 0.1; refit: the same
+  // spline with one control point pushed so far that its velocity breaks the
+  // limit, and a harmless change elsewhere in the same window
   const JointTrajectory ref = Motion(7, 3.0);
   FitOptions options = Options();
   options.limits.torque_scale.reset();
   const FitResult base = FitTrajectory(ref, nullptr, *robot_, *dynamics_, options);
   ASSERT_TRUE(base.certificate.all_met);
-  CubicSpline refit = base.spline;
-  const int k = refit.num_control_points() / 2;
-  refit.mutable_control_points()(k, 0) += 0.5;  // [rad] over one 0.2 s span
-  const Certificate broken = CertifySpline(refit, *robot_, *dynamics_, options.limits, kRateHz);
-  ASSERT_FALSE(broken.all_met);
+  const CubicSpline fine = Subdivide(base.spline);
+  CubicSpline refit = fine;
+  const int k = 10, quiet = 22;
+  refit.mutable_control_points()(k, 0) += 0.5;        // [rad] over one 0.1 s span
+  refit.mutable_control_points()(quiet, 0) += 1e-4;  // [rad]
+  ASSERT_FALSE(CertifySpline(refit, *robot_, *dynamics_, options.limits, kRateHz).all_met);
+  RefineWindow window;
+  window.joint = "RARM_JOINT0";
+  window.first_control_point = 6;
+  window.last_control_point = 25;
+  window.free_control_points = 20;
 
-  CubicSpline blend;
-  Certificate certificate;
-  const double alpha = FeasibleBlendStep(base.spline, base.certificate, refit, *robot_, *dynamics_, options.limits,
-                                         kRateHz, &blend, &certificate);
-  EXPECT_GT(alpha, 0.0);
-  EXPECT_LT(alpha, 1.0);
-  EXPECT_TRUE(certificate.all_met);
-  // the certificate returned is the blend's own
+  std::vector<double> steps;
+  const CubicSpline blend =
+      BlendPieces(fine, refit, {window}, 6, *robot_, *dynamics_, options.limits, kRateHz, &steps);
+  // 20 points in pieces of at least 6: [6, 11], [12, 18], [19, 25]
+  ASSERT_EQ(steps.size(), 3u);
+  EXPECT_GT(steps[0], 0.0);
+  EXPECT_LT(steps[0], 1.0);
+  EXPECT_EQ(steps[1], 1.0);
+  EXPECT_EQ(steps[2], 1.0);
   EXPECT_TRUE(CertifySpline(blend, *robot_, *dynamics_, options.limits, kRateHz).all_met);
-  EXPECT_NEAR(blend.control_points()(k, 0), base.spline.control_points()(k, 0) + alpha * 0.5, 1e-12);
+  EXPECT_NEAR(blend.control_points()(k, 0), fine.control_points()(k, 0) + steps[0] * 0.5, 1e-12);
+  EXPECT_EQ(blend.control_points()(quiet, 0), refit.control_points()(quiet, 0));
+  // outside the window and on the other joints: the base, bit for bit
+  for (int i = 0; i < fine.num_control_points(); ++i) {
+    for (int j = 0; j < fine.num_joints(); ++j) {
+      if (j != 0 || i < 6 || i > 25) {
+        EXPECT_EQ(blend.control_points()(i, j), fine.control_points()(i, j));
+      }
+    }
+  }
   // one bisection step further would break the velocity limit: the step is the largest
-  CubicSpline further = base.spline;
-  further.mutable_control_points()(k, 0) += std::min(1.0, alpha + 2.0 / 4096) * 0.5;
+  CubicSpline further = blend;
+  further.mutable_control_points()(k, 0) = fine.control_points()(k, 0) + std::min(1.0, steps[0] + 2.0 / 4096) * 0.5;
   EXPECT_FALSE(CertifySpline(further, *robot_, *dynamics_, options.limits, kRateHz).all_met);
+}
+
+TEST_F(RefineTest, BlendPiecesHoldsTheTorqueLimitAndKeepsPartOfTheGain) {
+  // base: certified under torque 0.3 alone; refit: the same problem at T/2
+  // without the torque limit, as Refine re-fits, which breaks it
+  const JointTrajectory ref = Motion(3, 3.0);
+  FitOptions options = Options();
+  options.limits.velocity_scale.reset();
+  const FitResult base = FitTrajectory(ref, nullptr, *robot_, *dynamics_, options);
+  ASSERT_TRUE(base.certificate.all_met);
+  FitStart start;
+  start.spline = Subdivide(base.spline);
+  start.free = Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic>::Constant(start.spline.num_control_points(),
+                                                                          start.spline.num_joints(), false);
+  start.free.col(0).setConstant(true);
+  FitOptions kinematic = options;
+  kinematic.limits.torque_scale.reset();
+  const FitResult refit = FitTrajectory(ref, nullptr, *robot_, *dynamics_, kinematic, &start);
+  const Certificate broken = CertifySpline(refit.spline, *robot_, *dynamics_, options.limits, kRateHz);
+  ASSERT_FALSE(broken.joints[0].torque.met);
+  RefineWindow window;
+  window.joint = "RARM_JOINT0";
+  window.first_control_point = 0;
+  window.last_control_point = start.spline.num_control_points() - 1;
+  window.free_control_points = start.spline.num_control_points();
+
+  std::vector<double> steps;
+  const CubicSpline blend =
+      BlendPieces(start.spline, refit.spline, {window}, 6, *robot_, *dynamics_, options.limits, kRateHz, &steps);
+  const Certificate certificate = CertifySpline(blend, *robot_, *dynamics_, options.limits, kRateHz);
+  EXPECT_TRUE(certificate.all_met) << ::testing::PrintToString(certificate.violations);
+  EXPECT_EQ(steps.size(), static_cast<std::size_t>(window.free_control_points / 6));
+  EXPECT_LT(*std::min_element(steps.begin(), steps.end()), 1.0);  // the torque limit held some piece back
+  // the squared error is convex: every step kept lowers it
+  const std::vector<std::string> joints = {"RARM_JOINT0"};
+  EXPECT_LT(MeasureTrackingErrors(ref, blend, joints).rms_rad,
+            MeasureTrackingErrors(ref, start.spline, joints).rms_rad);
 }
 
 TEST_F(RefineTest, RejectsBadOptions) {
