@@ -1,12 +1,13 @@
 // Spline kernels and hierarchical refinement (run from the repository root,
 // which holds models/ and sits beside ../shared/mocap).
 //   spline_bench                   Google Benchmark timings
-//   spline_bench --refine_report   per CMU clip, fit (alm, velocity 0.8,
+//   spline_bench --refine_report   per clip of ../shared/mocap, fit (alm, velocity 0.8,
 //                                  torque 1.0 on every joint but the hands) and two
 //                                  levels of refinement: RMS / max error per
 //                                  level, windows, free control points, times
 //   spline_bench --refine_report --no_torque   the same without the torque limit
 //   spline_bench --refine_report --outer=N     fit.max_outer_iterations = N
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -27,8 +28,18 @@
 namespace {
 
 constexpr char kModel[] = "models/hrp2_upper.xml";
-constexpr double kTrimS = 0.05;  // the CMU files ramp in from another pose
-constexpr const char* kClips[] = {"cmu_60_12_salsa_lead.bvh", "cmu_61_12_salsa_follow.bvh"};
+// The five clips of ../shared/mocap, as the experiments cut them: the CMU
+// files ramp in from another pose; the Bandai dancer stands still for 9 s.
+struct Clip {
+  const char* file;
+  double trim_s;
+  double duration_s;  // 0: to the end
+};
+constexpr Clip kClips[] = {{"cmu_60_12_salsa_lead.bvh", 0.05, 0.0},
+                           {"cmu_61_12_salsa_follow.bvh", 0.05, 0.0},
+                           {"bandai1_dance-short_normal_001.bvh", 9.0, 20.0},
+                           {"bandai1_byebye_happy_001.bvh", 0.0, 0.0},
+                           {"bandai2_raise-up-both-hands_active_001.bvh", 0.0, 0.0}};
 
 // 60 s of 12 joints at T = 0.2 s
 odori::CubicSpline RandomSpline(double seconds) {
@@ -86,10 +97,16 @@ int RefineReport(bool torque, int outer) {
     options.limits.torque_scale.reset();
   }
   std::printf("limits: velocity 0.8, torque %s, every joint but the hands\n", torque ? "1.0" : "off");
-  for (const char* clip : kClips) {
+  for (const Clip& c : kClips) {
+    const char* clip = c.file;
     odori::RetargetOptions retarget;
-    retarget.trim_start_s = kTrimS;
-    const odori::RetargetResult r = odori::RetargetFile(std::string("../shared/mocap/") + clip, robot, retarget);
+    retarget.trim_start_s = c.trim_s;
+    odori::RetargetResult r = odori::RetargetFile(std::string("../shared/mocap/") + clip, robot, retarget);
+    if (c.duration_s > 0.0) {
+      const int keep = static_cast<int>(c.duration_s * r.trajectory.rate_hz) + 1;
+      r.trajectory.angles = r.trajectory.angles.topRows(std::min<int>(keep, r.trajectory.num_samples())).eval();
+      odori::ShiftTurnsIntoRange(robot.joints(), &r.trajectory);
+    }
     const auto t0 = std::chrono::steady_clock::now();
     const odori::FitResult base = odori::FitTrajectory(r.trajectory, nullptr, robot, dynamics, options);
     const auto t1 = std::chrono::steady_clock::now();

@@ -7,8 +7,10 @@ description: >-
   Every default limit (angle 5 deg buffer, velocity 1.0x exact, torque 1.0x at every sample) with
   two refinement levels on the Bandai dance: the configuration a user would ship, on a 30 Hz clip
   of another skeleton dialect. Expected pass, measured with --quick (9-11 s): every limit is
-  certified, both levels are kept (RMS 0.030 -> 0.021 -> 0.018 rad) and the replay completes with
-  every joint at most 0.63 of its stop threshold.
+  certified, both levels are kept (RMS 0.030 -> 0.021 -> 0.020 rad) and the replay completes with
+  every joint at most 0.83 of its stop threshold (the left wrist yaw, LARM_JOINT4). On the full
+  20 s window (not CI) every limit is certified too, but that wrist's servo saturates at 2.38 s and
+  trips the stop, as in byebye_defaults.
 expect: pass
 motion:
   source: ../../../shared/mocap/bandai1_dance-short_normal_001.bvh

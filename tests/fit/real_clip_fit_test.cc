@@ -86,9 +86,8 @@ namespace {
 
 TEST(RealClipFitTest, BothRefinementLevelsLowerTheDemoErrorWithTorqueLimits) {
   // builtin:demo with the default limits (velocity 1.0, torque 1.0) and two
-  // levels: a warm start from the certified base keeps torque in the problem
-  // from the first round (without it the level-2 refit pushed torque to
-  // 3x and was rejected)
+  // levels: the refit pushes torque over (3x at level 2) and the piecewise
+  // blend holds it
   MujocoInverseDynamics dyn(Hrp2());
   const RetargetResult demo = MakeDemoDance(Hrp2(), RetargetOptions());
   const FitOptions options;
@@ -103,6 +102,27 @@ TEST(RealClipFitTest, BothRefinementLevelsLowerTheDemoErrorWithTorqueLimits) {
     rms = level.rms_error_after_rad;
   }
   EXPECT_TRUE(refined.fit.certificate.all_met);
+  EXPECT_TRUE(refined.fit.infeasible.empty());
+}
+
+TEST(RealClipFitTest, BothRefinementLevelsLowerTheSalsaErrorWithTorqueLimits) {
+  // the case: velocity 0.8 and torque 1.0 on every joint but the
+  // hands. With torque in the refit's augmented Lagrangian, level 2 ran
+  // 300 s and was rejected 1.33x over CHEST_JOINT0's torque limit.
+  MujocoInverseDynamics dyn(Hrp2());
+  FitOptions options;
+  options.limits.velocity_scale = 0.8;
+  const FitResult base = FitTrajectory(SalsaLead(), nullptr, Hrp2(), dyn, options);
+  ExpectConvergedAndCertified(base, options);
+  const RefineResult refined = Refine(SalsaLead(), nullptr, Hrp2(), dyn, options, RefineOptions(), base);
+  ASSERT_EQ(refined.levels.size(), 2u);
+  double rms = base.stats.rms_error_rad;
+  for (const RefineLevel& level : refined.levels) {
+    EXPECT_TRUE(level.accepted) << "level " << level.level << ": " << level.note;
+    EXPECT_LT(level.rms_error_after_rad, 0.97 * rms) << "level " << level.level;  // clearly lower
+    rms = level.rms_error_after_rad;
+  }
+  EXPECT_TRUE(refined.fit.certificate.all_met) << ::testing::PrintToString(refined.fit.certificate.violations);
   EXPECT_TRUE(refined.fit.infeasible.empty());
 }
 
