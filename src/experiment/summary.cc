@@ -156,7 +156,9 @@ std::string SummaryJson(const RunRecord& r) {
                         {"rms_error_before_rad", level.rms_error_before_rad},
                         {"max_error_before_rad", level.max_error_before_rad},
                         {"rms_error_after_rad", level.rms_error_after_rad},
-                        {"max_error_after_rad", level.max_error_after_rad}});
+                        {"max_error_after_rad", level.max_error_after_rad},
+                        {"accepted", level.accepted},
+                        {"note", level.note}});
     }
   }
   j["refine"] = {{"levels_requested", config.refine.levels}, {"levels", levels}};

@@ -115,6 +115,23 @@ TEST_F(SummaryJsonTest, OnlyTimingsDependOnTime) {
   EXPECT_EQ(a, b);
 }
 
+TEST_F(SummaryJsonTest, RefineLevelsSayWhetherTheyWereKeptAndWhy) {
+  RefineLevel kept;
+  kept.level = 1;
+  kept.note = "refit broke RARM_JOINT0 torque 1.5x limit at t=1 s; blended back piece by piece";
+  RefineLevel rejected;
+  rejected.level = 2;
+  rejected.accepted = false;
+  rejected.note = "rejected: RMS error rose from 0.1 to 0.2 rad";
+  levels_ = {kept, rejected};
+  const nlohmann::json j = nlohmann::json::parse(SummaryJson(record_));
+  ASSERT_EQ(j["refine"]["levels"].size(), 2u);
+  EXPECT_EQ(j["refine"]["levels"][0]["accepted"], true);
+  EXPECT_EQ(j["refine"]["levels"][0]["note"], kept.note);
+  EXPECT_EQ(j["refine"]["levels"][1]["accepted"], false);
+  EXPECT_EQ(j["refine"]["levels"][1]["note"], rejected.note);
+}
+
 TEST_F(SummaryJsonTest, StopIsWrittenWithItsFields) {
   replay_.completed = false;
   replay_.stop = StopEvent{1.25, "RARM_JOINT0", 0.09, 0.08, "tracking error"};
