@@ -27,6 +27,7 @@ endforeach()
 if(odori_experiment_ready)
   add_library(odori_experiment
     commands.cc
+    human_skeleton.cc
     pipeline.cc
     plots.cc
     result_files.cc

@@ -452,7 +452,7 @@ const std::vector<Field>& Fields() {
     v.push_back(StringField("render.camera", [](auto& c) -> auto& { return c.render.options.camera; },
                             "a named camera of the scene", CheckNonEmpty));
     v.push_back(BoolField("render.skeleton", [](auto& c) -> auto& { return c.render.options.draw_skeleton; },
-                          "draw the retargeted human skeleton"));
+                          "draw the retargeted human (robot-scaled arms, orange) beside the robot"));
     v.push_back(DoubleField("quick.duration_s", [](auto& c) -> auto& { return c.quick.duration_s; }, Positive(),
                             "--quick: seconds of clip used [s]"));
     v.push_back(IntField("quick.width", [](auto& c) -> auto& { return c.quick.width; }, 16, 4096, "--quick: frame width [px]"));

@@ -8,6 +8,7 @@
 #include <memory>
 #include <ostream>
 
+#include "experiment/human_skeleton.h"
 #include "experiment/plots.h"
 #include "experiment/progress.h"
 #include "experiment/result_files.h"
@@ -49,6 +50,8 @@ void Crop(RetargetResult& motion, double duration_s) {
   t.angles.conservativeResize(keep, Eigen::NoChange);
   if (motion.hands.right.rows() > keep) motion.hands.right.conservativeResize(keep, Eigen::NoChange);
   if (motion.hands.left.rows() > keep) motion.hands.left.conservativeResize(keep, Eigen::NoChange);
+  if (motion.elbows.right.rows() > keep) motion.elbows.right.conservativeResize(keep, Eigen::NoChange);
+  if (motion.elbows.left.rows() > keep) motion.elbows.left.conservativeResize(keep, Eigen::NoChange);
 }
 
 void CheckJoints(const ExperimentConfig& config, const std::string& key, const std::vector<std::string>& names,
@@ -175,6 +178,7 @@ RunOutcome RunExperiment(const ExperimentConfig& config, const RunOptions& optio
       input.stop_time_s = replay.stop->time_s;
       input.stop_joint = replay.stop->joint;
     }
+    if (config.render.options.draw_skeleton) input.skeleton = HumanSkeleton(motion, robot, replay.time_s);
     record.render = RenderReplay(input, config.render.options, dir.temp_path());
   }
   record.timings_s.emplace_back("render", Since(t));

@@ -163,6 +163,7 @@ RetargetResult RetargetClip(const BvhClip& clip, const ArmGeometry& arms, const 
   std::vector<ArmDirections> directions[2] = {std::vector<ArmDirections>(n), std::vector<ArmDirections>(n)};
   Eigen::MatrixXd human_wrist[2] = {Eigen::MatrixXd(n, 3),
                                     Eigen::MatrixXd(n, 3)};  // wrist - shoulder, chest frame
+  Eigen::MatrixXd human_elbow[2] = {Eigen::MatrixXd(n, 3), Eigen::MatrixXd(n, 3)};  // elbow - shoulder
   double human_length[2] = {0.0, 0.0};
   std::vector<double> trunk[4] = {std::vector<double>(n), std::vector<double>(n), std::vector<double>(n),
                                   std::vector<double>(n)};
@@ -189,6 +190,7 @@ RetargetResult RetargetClip(const BvhClip& clip, const ArmGeometry& arms, const 
       directions[s][f].hand_frame = to_chest * pose.rotation[at(hand[s])] * forearm_axes[s];
       directions[s][f].elbow_axis = to_chest * pose.rotation[at(fore[s])] * forearm_axes[s].col(1);
       human_wrist[s].row(f) = (to_chest * (wrist - shoulder)).transpose();
+      human_elbow[s].row(f) = (to_chest * (elbow - shoulder)).transpose();
       human_length[s] += ((elbow - shoulder).norm() + (wrist - elbow).norm()) / n;
     }
   }
@@ -225,10 +227,14 @@ RetargetResult RetargetClip(const BvhClip& clip, const ArmGeometry& arms, const 
   const Eigen::Vector3d robot_shoulder[2] = {arms.right_shoulder, arms.left_shoulder};
   const double robot_length[2] = {arms.right_length, arms.left_length};
   for (int s = 0; s < 2; ++s) {
-    Eigen::MatrixXd target = human_wrist[s] * (robot_length[s] / human_length[s]);
+    const double scale = robot_length[s] / human_length[s];
+    Eigen::MatrixXd target = human_wrist[s] * scale, elbow = human_elbow[s] * scale;
     target.rowwise() += robot_shoulder[s].transpose();
+    elbow.rowwise() += robot_shoulder[s].transpose();
     (s == 0 ? result.hands.right : result.hands.left) =
         ResampleCatmullRom(target, dt, options.trim_start_s, options.rate_hz, num_out);
+    (s == 0 ? result.elbows.right : result.elbows.left) =
+        ResampleCatmullRom(elbow, dt, options.trim_start_s, options.rate_hz, num_out);
   }
   return result;
 }

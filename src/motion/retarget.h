@@ -36,6 +36,7 @@ struct JointExcess {
 struct RetargetResult {
   JointTrajectory trajectory;  // all joints of the model, 200 Hz [rad]
   HandTargets hands;           // wrists in the chest frame, robot-scaled [m]
+  HandTargets elbows;          // the elbows alike (the skeleton the renderer draws); empty for the demo
   std::string dialect;         // "cmu", "bandai", "builtin:demo" or the YAML file
   double source_rate_hz = 0.0;
   int source_frames = 0;
@@ -83,7 +84,7 @@ ArmGeometry ArmGeometryFromModel(const RobotModel& robot);
 //     at the arm's singularities ending on the branch nearest arms.*_ranges;
 //     the hands (JOINT6) at options.hand_opening_rad;
 //  4. hand targets: robot shoulder + (robot arm length / human arm length) x
-//     (human wrist - human shoulder), in the chest frame;
+//     (human wrist - human shoulder), in the chest frame; the elbows alike;
 //  5. every angle unwrapped at the source rate, then the lead-in
 //     options.trim_start_s dropped and the rest resampled to options.rate_hz
 //     by Catmull-Rom (motion/resample.h); the result starts at t0_s = 0;

@@ -281,6 +281,17 @@ Eigen::Vector3d RobotModel::HandPosition(Side side, const Eigen::VectorXd& q) co
   return chest_rotation.transpose() * (wrist - chest);
 }
 
+Eigen::Isometry3d RobotModel::ChestToWorld(const Eigen::VectorXd& q) const {
+  CheckHandQuery(Side::kRight, q, "ChestToWorld");
+  ScratchLease<ScratchPool> lease(*scratch_);
+  mjData* d = lease.get();
+  SetPoseKinematics(q, d);
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * chest_body_);
+  pose.linear() = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->xmat + 9 * chest_body_);
+  return pose;
+}
+
 Eigen::Matrix3Xd RobotModel::HandJacobian(Side side, const Eigen::VectorXd& q) const {
   const int s = CheckHandQuery(side, q, "HandJacobian");
   const mjModel* m = model_.get();

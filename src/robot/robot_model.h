@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 struct mjModel_;
 typedef struct mjModel_ mjModel;
@@ -74,6 +75,11 @@ class RobotModel {
   // joints(). [m]. Thread-safe (uses its own scratch data).
   // @throws std::invalid_argument when q.size() != num_joints().
   Eigen::Vector3d HandPosition(Side side, const Eigen::VectorXd& q) const;
+  // The chest frame (CHEST_LINK1 body frame) in the model's world, for joint
+  // angles q ordered as joints(): world point = ChestToWorld(q) * chest point.
+  // Thread-safe. @throws std::invalid_argument when q.size() != num_joints()
+  // or the model lacks the chest body.
+  Eigen::Isometry3d ChestToWorld(const Eigen::VectorXd& q) const;
   // d HandPosition(side, q) / dq, 3 x num_joints(), columns ordered as
   // joints() [m/rad]. Exact (MuJoCo's mj_jacBody, chest-frame motion removed):
   // columns of chest joints, head joints and the other arm are zero.

@@ -128,6 +128,23 @@ TEST_F(HandKinematicsTest, ConcurrentCallsAgreeWithSerialOnes) {
   for (int i = 0; i < kPoses; ++i) EXPECT_EQ(parallel[i], serial[i]) << "pose " << i;
 }
 
+TEST_F(HandKinematicsTest, ChestToWorldFollowsTheTrunkJoints) {
+  // the model: BODY at z 0.707, CHEST_LINK0 0.032 forward and 0.3507 up,
+  // CHEST_LINK1 at the same origin (the yaw and pitch axes cross there)
+  const Eigen::Vector3d origin(0.032, 0.0, 0.707 + 0.3507);
+  Eigen::Isometry3d pose = robot_.ChestToWorld(Zero());
+  EXPECT_LT((pose.translation() - origin).norm(), kPositionTolerance);
+  EXPECT_TRUE(pose.linear().isIdentity(kPositionTolerance));
+  Eigen::VectorXd q = Zero();
+  q[robot_.JointIndex("CHEST_JOINT0")] = kPi / 2;  // yaw: chest x points to world y
+  pose = robot_.ChestToWorld(q);
+  EXPECT_LT((pose.translation() - origin).norm(), kPositionTolerance);
+  EXPECT_LT((pose.linear() * Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitY()).norm(), kPositionTolerance);
+  // the arms do not move the chest
+  q[robot_.JointIndex("RARM_JOINT0")] = -1.0;
+  EXPECT_TRUE(robot_.ChestToWorld(q).isApprox(pose, kPositionTolerance));
+}
+
 TEST_F(HandKinematicsTest, WrongSizeIsRejected) {
   try {
     robot_.HandPosition(Side::kRight, Eigen::VectorXd::Zero(3));
@@ -136,6 +153,7 @@ TEST_F(HandKinematicsTest, WrongSizeIsRejected) {
     EXPECT_THAT(e.what(), HasSubstr("q has 3 entries, the model has 18 joints"));
   }
   EXPECT_THROW(robot_.HandJacobian(Side::kLeft, Eigen::VectorXd::Zero(19)), std::invalid_argument);
+  EXPECT_THROW(robot_.ChestToWorld(Eigen::VectorXd::Zero(2)), std::invalid_argument);
 }
 
 }  // namespace
