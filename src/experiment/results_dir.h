@@ -9,7 +9,8 @@ namespace odori {
 
 class ResultsDir {
  public:
-  // Creates `<final_dir>.tmp-<pid>` (and the parents of final_dir).
+  // Creates `<final_dir>.tmp-<pid>` (and the parents of final_dir), after
+  // removing the `<final_dir>.tmp-<pid>` of runs whose process is gone.
   // @throws std::runtime_error naming the directory when it cannot.
   explicit ResultsDir(const std::string& final_dir);
   // Removes the temporary directory unless Commit() succeeded.

@@ -1,5 +1,6 @@
 #include "experiment/results_dir.h"
 
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -45,6 +46,28 @@ TEST(ResultsDirTest, UncommittedRunLeavesNothingThatLooksFinished) {
   }
   EXPECT_FALSE(fs::exists(temp));
   EXPECT_FALSE(fs::exists(final_dir));
+  fs::remove_all(root);
+}
+
+TEST(ResultsDirTest, RemovesTheTemporariesOfRunsThatAreGone) {
+  // a run killed by Ctrl-C leaves <out>.tmp-<pid>; the next run of <out> removes it
+  const fs::path root = Scratch();
+  const fs::path final_dir = root / "demo";
+  const pid_t child = fork();
+  if (child == 0) _exit(0);
+  ASSERT_GT(child, 0);
+  ASSERT_EQ(waitpid(child, nullptr, 0), child);  // reaped: the pid is gone
+  const fs::path dead = root / ("demo.tmp-" + std::to_string(child));
+  const fs::path alive = root / "demo.tmp-1";  // init never exits
+  const fs::path other = root / "demos.tmp-" / "x";
+  const fs::path not_a_pid = root / "demo.tmp-old";
+  for (const fs::path& p : {dead, alive, other, not_a_pid}) fs::create_directories(p);
+  ResultsDir dir(final_dir.string());
+  EXPECT_FALSE(fs::exists(dead));
+  EXPECT_TRUE(fs::exists(alive));
+  EXPECT_TRUE(fs::exists(other));
+  EXPECT_TRUE(fs::exists(not_a_pid));
+  EXPECT_TRUE(fs::is_directory(dir.temp_path()));
   fs::remove_all(root);
 }
 
