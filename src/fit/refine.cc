@@ -56,7 +56,14 @@ void Errors(const JointTrajectory& reference, const CubicSpline& spline, const s
   *max = errors.max_rad;
 }
 
-// the limits of `before` that hold and are broken in `after`
+std::string Ratio(double r) {
+  std::ostringstream out;
+  out << std::setprecision(9) << r;
+  return out.str();
+}
+
+// the limits of `before` that hold and are broken in `after`, and those
+// that did not hold and peak higher in `after`
 std::string BrokenLimits(const Certificate& before, const Certificate& after) {
   std::ostringstream out;
   out << std::setprecision(9);
@@ -72,10 +79,10 @@ std::string BrokenLimits(const Certificate& before, const Certificate& after) {
                   {"acceleration", b.acceleration, a.acceleration},
                   {"torque", b.torque, a.torque}};
     for (const auto& c : checks) {
-      if (c.before.met && !c.after.met) {
-        out << (out.tellp() > 0 ? "; " : "") << a.joint << " " << c.name << " " << c.after.ratio << "x limit at t="
-            << c.after.time_s << " s";
-      }
+      const bool lost = c.before.met ? !c.after.met : c.after.peak > c.before.peak;
+      if (!lost) continue;
+      out << (out.tellp() > 0 ? "; " : "") << a.joint << " " << c.name << " " << c.after.ratio << "x limit at t="
+          << c.after.time_s << " s" << (c.before.met ? "" : " (was " + Ratio(c.before.ratio) + "x)");
     }
   }
   return out.str();
@@ -91,26 +98,14 @@ Certificate SpanCertificate(const CubicSpline& spline, int first_span, int last_
   return CertifySpline(part, robot, dynamics, limits, rate_hz);
 }
 
-// true when `after` meets every limit `before` meets and peaks no higher on the others
-bool KeepsLimits(const Certificate& before, const Certificate& after) {
-  for (std::size_t j = 0; j < after.joints.size() && j < before.joints.size(); ++j) {
-    const JointCertificate& a = after.joints[j];
-    const JointCertificate& b = before.joints[j];
-    const std::pair<const LimitCheck&, const LimitCheck&> checks[] = {
-        {b.angle, a.angle}, {b.velocity, a.velocity}, {b.acceleration, a.acceleration}, {b.torque, a.torque}};
-    for (const auto& [was, now] : checks) {
-      if (!was.enabled) continue;
-      if (was.met ? !now.met : now.peak > was.peak) return false;
-    }
-  }
-  return true;
-}
+bool OnGrid(double samples) { return std::abs(samples - std::round(samples)) < 1e-9 * std::max(1.0, samples); }
 
-// Splits each window into pieces of at least `min_points` control points.
+// Splits each window into pieces of at least `min_points` control points,
+// and at least the tied group, so a piece never splits one.
 std::vector<RefineWindow> Pieces(const std::vector<RefineWindow>& windows, int min_points) {
   std::vector<RefineWindow> pieces;
   for (const RefineWindow& w : windows) {
-    const int n = std::max(1, w.free_control_points / std::max(1, min_points));
+    const int n = std::max(1, w.free_control_points / std::max(kTiedGroup, min_points));
     for (int c = 0; c < n; ++c) {
       RefineWindow piece = w;
       piece.first_control_point = w.first_control_point + w.free_control_points * c / n;
@@ -133,7 +128,9 @@ CubicSpline BlendPieces(const CubicSpline& base, const CubicSpline& refit, const
   for (const RefineWindow& piece : Pieces(windows, min_piece_points)) {
     const int j = base.JointIndex(piece.joint);
     // spans the piece's control points touch (span k uses p_k..p_k+3)
-    const int first_span = std::max(0, piece.first_control_point - 3);
+    int first_span = std::max(0, piece.first_control_point - 3);
+    // the sub-spline's torque grid must be the whole one's: start on it
+    while (first_span > 0 && !OnGrid(first_span * base.knot_period_s() * rate_hz)) --first_span;
     const int last_span = std::min(base.num_spans() - 1, piece.last_control_point);
     const Certificate before = SpanCertificate(blend, first_span, last_span, robot, dynamics, limits, rate_hz);
     const auto from = base.control_points().block(piece.first_control_point, j, piece.free_control_points, 1);
@@ -143,8 +140,9 @@ CubicSpline BlendPieces(const CubicSpline& base, const CubicSpline& refit, const
       CubicSpline candidate = blend;
       candidate.mutable_control_points().block(piece.first_control_point, j, piece.free_control_points, 1) =
           from + alpha * (to - from);
-      const bool keeps = KeepsLimits(
-          before, SpanCertificate(candidate, first_span, last_span, robot, dynamics, limits, rate_hz));
+      const bool keeps =
+          BrokenLimits(before, SpanCertificate(candidate, first_span, last_span, robot, dynamics, limits, rate_hz))
+              .empty();
       if (keeps) blend = std::move(candidate);
       return keeps;
     };
@@ -272,11 +270,13 @@ RefineResult Refine(const JointTrajectory& reference, const HandTargets* hands, 
     // local re-optimization of the kinematic limits (angle, velocity,
     // acceleration), then the torque limit by blending: the refit with torque
     // in the augmented Lagrangian did not converge at T/4 (salsa lead: 300 s,
-    // penalty at 1e10, still 30% over), because q̈, so τ, grows like 1/T^2
+    // penalty at 1e10, still 30% over), because q̈, so τ, grows like 1/T^2.
+    // The thesis solver keeps its own torque projection (ch. 5.2).
     FitOptions kinematic = options;
-    kinematic.limits.torque_scale.reset();
+    if (options.solver == SolverKind::kAlm) kinematic.limits.torque_scale.reset();
     FitResult refined = FitTrajectory(reference, hands, robot, dynamics, kinematic, &start);
     refined.certificate = CertifySpline(refined.spline, robot, dynamics, options.limits, reference.rate_hz);
+    refined.infeasible = current.infeasible;  // what the level's start could not meet; no refit adds to it
     Errors(reference, refined.spline, joints, &record.rms_error_after_rad, &record.max_error_after_rad);
 
     // keep it only when no limit is lost and the error did not rise; a refit
@@ -284,6 +284,7 @@ RefineResult Refine(const JointTrajectory& reference, const HandTargets* hands, 
     // ALM ends) is blended back towards the certified subdivided base piece by
     // piece, as far as each piece's spans keep every limit
     std::string broken = BrokenLimits(current.certificate, refined.certificate);
+    bool kept_nothing = false;  // every piece blended back to the start
     if (!broken.empty()) {
       std::vector<double> steps;
       CubicSpline blend = BlendPieces(start.spline, refined.spline, record.windows, refine.min_window_control_points,
@@ -299,16 +300,19 @@ RefineResult Refine(const JointTrajectory& reference, const HandTargets* hands, 
       if (still.empty()) {
         refined.spline = std::move(blend);
         refined.certificate = std::move(blend_certificate);
-        refined.infeasible = current.infeasible;
         Errors(reference, refined.spline, joints, &record.rms_error_after_rad, &record.max_error_after_rad);
         refined.stats.rms_error_rad = record.rms_error_after_rad;
         refined.stats.max_error_rad = record.max_error_after_rad;
       }
       broken = still;
+      kept_nothing = kept == static_cast<long>(steps.size());
     }
     if (!broken.empty()) {
       record.accepted = false;
       record.note = "rejected: broke " + broken;
+    } else if (kept_nothing) {
+      record.accepted = false;
+      record.note = "rejected: " + record.note;
     } else if (record.rms_error_after_rad > record.rms_error_before_rad) {
       record.accepted = false;
       std::ostringstream msg;

@@ -40,8 +40,9 @@ struct RefineLevel {
   double rms_error_after_rad = 0.0, max_error_after_rad = 0.0;
   double time_s = 0.0;           // wall time of this level
   // false when the re-optimized spline was rejected (a limit the level-start
-  // spline met was broken, or the RMS error rose) and the level kept the
-  // subdivided spline unchanged; `note` says why.
+  // spline met was broken, the blend kept none of it, or the RMS error rose)
+  // and the level kept the subdivided spline unchanged; `note` says why, or,
+  // for a kept level, how the re-fit was blended back.
   bool accepted = true;
   std::string note;
 };
@@ -60,10 +61,13 @@ struct RefineResult {
 // spline, plus density intervals of level >= L from the raw reference at the
 // base knot period), subdivide the current spline exactly (T -> T/2), free the
 // control points whose support covers a flagged interval (RefineWindows), and
-// re-fit with FitTrajectory(..., &start). Stops early when nothing is flagged.
-// A level whose result breaks a limit the previous spline met, or raises the
-// RMS error, is rejected (the subdivided spline, the same curve, is kept), so
-// refinement never loses a certified limit and never raises the RMS error.
+// re-fit with FitTrajectory(..., &start), without the torque limit for the
+// alm solver. A re-fit that breaks a limit the previous spline met, or peaks
+// higher on one it did not, is blended back by BlendPieces. Stops early when
+// nothing is flagged. A level whose result still breaks one, keeps none of
+// the re-fit, or raises the RMS error is rejected (the subdivided spline, the
+// same curve, is kept), so refinement never loses a certified limit and
+// never raises the RMS error.
 // solver `none` is returned unrefined.
 // @throws std::invalid_argument for refine.levels < 0, error_threshold_rad <= 0
 // or min_window_control_points < 1, naming the config key.
@@ -85,14 +89,15 @@ std::vector<RefineWindow> MapWindows(const std::vector<JointInterval>& errors,
 
 // Blends `refit` into `base` (same knot period and layout) piece by piece:
 // each window is split into pieces of at least `min_piece_points` control
-// points, and each piece, in order, takes the largest step alpha in [0, 1]
-// (1, else bisection to 2^-12) from base towards refit such that the spans
-// its control points touch keep every limit they met (and peak no higher on
-// those they did not), certified on those spans with every joint and the
-// pieces before it in place. Angle, velocity and acceleration are convex in
-// the control points, so their feasible steps form an interval from 0;
-// torque is checked the same way. `steps` gets each piece's alpha. Control
-// points outside the windows are base's, bit for bit.
+// points (and at least a tied group of three, so none is split), and each
+// piece, in order, takes a step alpha in [0, 1] (1, else bisection to
+// 2^-12) from base towards refit such that the spans its control points
+// touch keep every limit they met and peak no higher on those they did not,
+// certified on those spans (from one on the 200 Hz grid) with every joint
+// and the pieces before it in place. Angle, velocity and acceleration are
+// convex in the control points, so for them the step is the largest one;
+// torque is not, and the bisection finds a feasible step. `steps` gets each
+// piece's alpha. Control points outside the windows are base's, bit for bit.
 CubicSpline BlendPieces(const CubicSpline& base, const CubicSpline& refit, const std::vector<RefineWindow>& windows,
                         int min_piece_points, const RobotModel& robot, InverseDynamics& dynamics,
                         const LimitOptions& limits, double rate_hz, std::vector<double>* steps);

@@ -120,6 +120,9 @@ TEST(RealClipFitTest, BothRefinementLevelsLowerTheSalsaErrorWithTorqueLimits) {
   for (const RefineLevel& level : refined.levels) {
     EXPECT_TRUE(level.accepted) << "level " << level.level << ": " << level.note;
     EXPECT_LT(level.rms_error_after_rad, 0.97 * rms) << "level " << level.level;  // clearly lower
+    // the kinematic refit broke torque: the blend held it
+    EXPECT_THAT(level.note, ::testing::HasSubstr("torque")) << "level " << level.level;
+    EXPECT_THAT(level.note, ::testing::HasSubstr("blended back piece by piece")) << "level " << level.level;
     rms = level.rms_error_after_rad;
   }
   EXPECT_TRUE(refined.fit.certificate.all_met) << ::testing::PrintToString(refined.fit.certificate.violations);

@@ -132,6 +132,7 @@ TEST_F(RefineTest, NeverBreaksALimitAndNeverRaisesTheError) {
     double rms = base.stats.rms_error_rad;
     for (const RefineLevel& level : refined.levels) {
       EXPECT_FALSE(level.windows.empty());
+      EXPECT_TRUE(level.accepted) << "seed " << seed << " level " << level.level << ": " << level.note;
       EXPECT_LE(level.rms_error_after_rad, level.rms_error_before_rad + kRmsSlack);
       EXPECT_NEAR(level.rms_error_before_rad, rms, 1e-9);  // subdivision leaves the curve alone
       rms = level.rms_error_after_rad;
@@ -192,9 +193,10 @@ TEST_F(RefineTest, NothingFlaggedLeavesTheFitAlone) {
 }
 
 TEST_F(RefineTest, BlendPiecesHoldsTheLimitsARefitBrokeOnlyWhereItBrokeThem) {
-  // base: the certified fit of a slow motion at T = 0.1; refit: the same
-  // spline with one control point pushed so far that its velocity breaks the
-  // limit, and a harmless change elsewhere in the same window
+  // base: the certified fit of a slow motion (T = 0.2) subdivided to 0.1;
+  // refit: control points pushed so far that the velocity breaks the limit,
+  // at the first point of one piece and the last of the next (a piece's
+  // points move spans first - 3 .. last), and a small change in a third
   const JointTrajectory ref = Motion(7, 3.0);
   FitOptions options = Options();
   options.limits.torque_scale.reset();
@@ -202,9 +204,11 @@ TEST_F(RefineTest, BlendPiecesHoldsTheLimitsARefitBrokeOnlyWhereItBrokeThem) {
   ASSERT_TRUE(base.certificate.all_met);
   const CubicSpline fine = Subdivide(base.spline);
   CubicSpline refit = fine;
-  const int k = 10, quiet = 22;
-  refit.mutable_control_points()(k, 0) += 0.5;        // [rad] over one 0.1 s span
-  refit.mutable_control_points()(quiet, 0) += 1e-4;  // [rad]
+  // 20 points in pieces of at least 6: [6, 11], [12, 18], [19, 25]
+  const int first = 6, last = 18, quiet = 22;
+  refit.mutable_control_points()(first, 0) += 0.5;   // [rad] over one 0.1 s span
+  refit.mutable_control_points()(last, 0) += 0.5;    // [rad]
+  refit.mutable_control_points()(quiet, 0) += 1e-3;  // [rad]
   ASSERT_FALSE(CertifySpline(refit, *robot_, *dynamics_, options.limits, kRateHz).all_met);
   RefineWindow window;
   window.joint = "RARM_JOINT0";
@@ -215,14 +219,15 @@ TEST_F(RefineTest, BlendPiecesHoldsTheLimitsARefitBrokeOnlyWhereItBrokeThem) {
   std::vector<double> steps;
   const CubicSpline blend =
       BlendPieces(fine, refit, {window}, 6, *robot_, *dynamics_, options.limits, kRateHz, &steps);
-  // 20 points in pieces of at least 6: [6, 11], [12, 18], [19, 25]
   ASSERT_EQ(steps.size(), 3u);
-  EXPECT_GT(steps[0], 0.0);
-  EXPECT_LT(steps[0], 1.0);
-  EXPECT_EQ(steps[1], 1.0);
+  for (int p = 0; p < 2; ++p) {
+    EXPECT_GT(steps[p], 0.0) << "piece " << p;
+    EXPECT_LT(steps[p], 1.0) << "piece " << p;
+  }
   EXPECT_EQ(steps[2], 1.0);
   EXPECT_TRUE(CertifySpline(blend, *robot_, *dynamics_, options.limits, kRateHz).all_met);
-  EXPECT_NEAR(blend.control_points()(k, 0), fine.control_points()(k, 0) + steps[0] * 0.5, 1e-12);
+  EXPECT_NEAR(blend.control_points()(first, 0), fine.control_points()(first, 0) + steps[0] * 0.5, 1e-12);
+  EXPECT_NEAR(blend.control_points()(last, 0), fine.control_points()(last, 0) + steps[1] * 0.5, 1e-12);
   EXPECT_EQ(blend.control_points()(quiet, 0), refit.control_points()(quiet, 0));
   // outside the window and on the other joints: the base, bit for bit
   for (int i = 0; i < fine.num_control_points(); ++i) {
@@ -233,9 +238,65 @@ TEST_F(RefineTest, BlendPiecesHoldsTheLimitsARefitBrokeOnlyWhereItBrokeThem) {
     }
   }
   // one bisection step further would break the velocity limit: the step is the largest
-  CubicSpline further = blend;
-  further.mutable_control_points()(k, 0) = fine.control_points()(k, 0) + std::min(1.0, steps[0] + 2.0 / 4096) * 0.5;
-  EXPECT_FALSE(CertifySpline(further, *robot_, *dynamics_, options.limits, kRateHz).all_met);
+  for (int p = 0; p < 2; ++p) {
+    CubicSpline further = blend;
+    const int k = p == 0 ? first : last;
+    further.mutable_control_points()(k, 0) = fine.control_points()(k, 0) + std::min(1.0, steps[p] + 2.0 / 4096) * 0.5;
+    EXPECT_FALSE(CertifySpline(further, *robot_, *dynamics_, options.limits, kRateHz).all_met) << "piece " << p;
+  }
+}
+
+TEST(BlendPiecesTest, ALimitTheBaseBreaksMayNotPeakHigher) {
+  // the base is already over velocity 0.3 everywhere; the refit only steeper
+  const RobotModel& robot = fit_test::Hrp2();
+  Eigen::MatrixXd points(12, 1);
+  points.col(0).setLinSpaced(12, -0.3, -2.5);  // 2 rad/s
+  const CubicSpline base(0.0, 0.1, {"RARM_JOINT0"}, points);
+  points.col(0).setLinSpaced(12, -0.2, -2.9);
+  const CubicSpline refit(0.0, 0.1, {"RARM_JOINT0"}, points);
+  LimitOptions limits;
+  limits.velocity_scale = 0.3;
+  limits.torque_scale.reset();
+  ASSERT_FALSE(CertifySpline(base, robot, fit_test::Hrp2Dynamics(), limits, kRateHz).all_met);
+  RefineWindow window;
+  window.joint = "RARM_JOINT0";
+  window.first_control_point = 0;
+  window.last_control_point = 11;
+  window.free_control_points = 12;
+  std::vector<double> steps;
+  const CubicSpline blend =
+      BlendPieces(base, refit, {window}, 6, robot, fit_test::Hrp2Dynamics(), limits, kRateHz, &steps);
+  ASSERT_EQ(steps.size(), 2u);
+  EXPECT_EQ(steps[0], 0.0);
+  EXPECT_EQ(steps[1], 0.0);
+  EXPECT_TRUE(blend.control_points() == base.control_points());
+}
+
+TEST(BlendPiecesTest, PiecesNeverSplitATiedGroup) {
+  // min_piece_points 1: pieces of the tied group's three points at least,
+  // so p0 = p1 = p2 stays true (the start at rest)
+  const RobotModel& robot = fit_test::Hrp2();
+  const CubicSpline base(0.0, 0.1, {"RARM_JOINT0"}, Eigen::MatrixXd::Constant(12, 1, -0.3));
+  CubicSpline refit = base;
+  refit.mutable_control_points().col(0).setLinSpaced(12, -0.3, -1.4);  // too fast over 0.9 s
+  refit.mutable_control_points().topRows(3).setConstant(-0.5);  // tied, as a fit leaves them
+  refit.mutable_control_points().bottomRows(3).setConstant(-1.4);
+  RefineWindow window;
+  window.joint = "RARM_JOINT0";
+  window.first_control_point = 0;
+  window.last_control_point = 11;
+  window.free_control_points = 12;
+  LimitOptions limits;
+  limits.velocity_scale = 0.3;
+  limits.torque_scale.reset();
+  std::vector<double> steps;
+  const CubicSpline blend =
+      BlendPieces(base, refit, {window}, 1, robot, fit_test::Hrp2Dynamics(), limits, kRateHz, &steps);
+  EXPECT_EQ(steps.size(), 4u);
+  EXPECT_EQ(blend.control_points()(0, 0), blend.control_points()(1, 0));
+  EXPECT_EQ(blend.control_points()(1, 0), blend.control_points()(2, 0));
+  EXPECT_EQ(blend.control_points()(9, 0), blend.control_points()(10, 0));
+  EXPECT_EQ(blend.control_points()(10, 0), blend.control_points()(11, 0));
 }
 
 TEST_F(RefineTest, BlendPiecesHoldsTheTorqueLimitAndKeepsPartOfTheGain) {
@@ -269,7 +330,8 @@ TEST_F(RefineTest, BlendPiecesHoldsTheTorqueLimitAndKeepsPartOfTheGain) {
   EXPECT_TRUE(certificate.all_met) << ::testing::PrintToString(certificate.violations);
   EXPECT_EQ(steps.size(), static_cast<std::size_t>(window.free_control_points / 6));
   EXPECT_LT(*std::min_element(steps.begin(), steps.end()), 1.0);  // the torque limit held some piece back
-  // the squared error is convex: every step kept lowers it
+  // the refit lowered the error and a single piece is kept in part (per
+  // piece steps could raise it, which Refine's RMS check rejects)
   const std::vector<std::string> joints = {"RARM_JOINT0"};
   EXPECT_LT(MeasureTrackingErrors(ref, blend, joints).rms_rad,
             MeasureTrackingErrors(ref, start.spline, joints).rms_rad);
