@@ -68,6 +68,23 @@ TEST(MapWindowsTest, WidenMergeAndTie) {
   EXPECT_NEAR(w[1].end_s, fine.end_time_s(), 1e-12);
 }
 
+// A window of joint's control points first..last.
+RefineWindow Window(const std::string& joint, int first, int last) {
+  RefineWindow w;
+  w.joint = joint;
+  w.first_control_point = first;
+  w.last_control_point = last;
+  w.free_control_points = last - first + 1;
+  return w;
+}
+
+LimitOptions VelocityOnly(double scale) {
+  LimitOptions limits;
+  limits.velocity_scale = scale;
+  limits.torque_scale.reset();
+  return limits;
+}
+
 // ---- refinement with the real fit on HRP-2 ----
 
 class RefineTest : public ::testing::Test {
@@ -210,11 +227,7 @@ TEST_F(RefineTest, BlendPiecesHoldsTheLimitsARefitBrokeOnlyWhereItBrokeThem) {
   refit.mutable_control_points()(last, 0) += 0.5;    // [rad]
   refit.mutable_control_points()(quiet, 0) += 1e-3;  // [rad]
   ASSERT_FALSE(CertifySpline(refit, *robot_, *dynamics_, options.limits, kRateHz).all_met);
-  RefineWindow window;
-  window.joint = "RARM_JOINT0";
-  window.first_control_point = 6;
-  window.last_control_point = 25;
-  window.free_control_points = 20;
+  const RefineWindow window = Window("RARM_JOINT0", 6, 25);
 
   std::vector<double> steps;
   const CubicSpline blend =
@@ -254,15 +267,9 @@ TEST(BlendPiecesTest, ALimitTheBaseBreaksMayNotPeakHigher) {
   const CubicSpline base(0.0, 0.1, {"RARM_JOINT0"}, points);
   points.col(0).setLinSpaced(12, -0.2, -2.9);
   const CubicSpline refit(0.0, 0.1, {"RARM_JOINT0"}, points);
-  LimitOptions limits;
-  limits.velocity_scale = 0.3;
-  limits.torque_scale.reset();
+  const LimitOptions limits = VelocityOnly(0.3);
   ASSERT_FALSE(CertifySpline(base, robot, fit_test::Hrp2Dynamics(), limits, kRateHz).all_met);
-  RefineWindow window;
-  window.joint = "RARM_JOINT0";
-  window.first_control_point = 0;
-  window.last_control_point = 11;
-  window.free_control_points = 12;
+  const RefineWindow window = Window("RARM_JOINT0", 0, 11);
   std::vector<double> steps;
   const CubicSpline blend =
       BlendPieces(base, refit, {window}, 6, robot, fit_test::Hrp2Dynamics(), limits, kRateHz, &steps);
@@ -281,14 +288,8 @@ TEST(BlendPiecesTest, PiecesNeverSplitATiedGroup) {
   refit.mutable_control_points().col(0).setLinSpaced(12, -0.3, -1.4);  // too fast over 0.9 s
   refit.mutable_control_points().topRows(3).setConstant(-0.5);  // tied, as a fit leaves them
   refit.mutable_control_points().bottomRows(3).setConstant(-1.4);
-  RefineWindow window;
-  window.joint = "RARM_JOINT0";
-  window.first_control_point = 0;
-  window.last_control_point = 11;
-  window.free_control_points = 12;
-  LimitOptions limits;
-  limits.velocity_scale = 0.3;
-  limits.torque_scale.reset();
+  const RefineWindow window = Window("RARM_JOINT0", 0, 11);
+  const LimitOptions limits = VelocityOnly(0.3);
   std::vector<double> steps;
   const CubicSpline blend =
       BlendPieces(base, refit, {window}, 1, robot, fit_test::Hrp2Dynamics(), limits, kRateHz, &steps);
@@ -317,11 +318,7 @@ TEST_F(RefineTest, BlendPiecesHoldsTheTorqueLimitAndKeepsPartOfTheGain) {
   const FitResult refit = FitTrajectory(ref, nullptr, *robot_, *dynamics_, kinematic, &start);
   const Certificate broken = CertifySpline(refit.spline, *robot_, *dynamics_, options.limits, kRateHz);
   ASSERT_FALSE(broken.joints[0].torque.met);
-  RefineWindow window;
-  window.joint = "RARM_JOINT0";
-  window.first_control_point = 0;
-  window.last_control_point = start.spline.num_control_points() - 1;
-  window.free_control_points = start.spline.num_control_points();
+  const RefineWindow window = Window("RARM_JOINT0", 0, start.spline.num_control_points() - 1);
 
   std::vector<double> steps;
   const CubicSpline blend =
