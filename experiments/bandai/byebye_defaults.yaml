@@ -7,9 +7,9 @@ description: >-
   levels: a short clip whose fast waves the velocity and torque limits must slow down. Expected
   fail, measured on the full clip (odori run --no-render): every limit is certified and the RMS
   error falls from 0.156 rad (level 0) to 0.144 (level 1) and 0.133 (level 2), but at t = 1.25 s
-  the left wrist yaw (LARM_JOINT4) trips the 2%-of-range stop (0.068 rad > 0.064 rad) with no
+  the left wrist yaw (LARM_JOINT4) trips the 2%-of-range stop (0.0647 rad > 0.0642 rad) with no
   contact: its position servo saturates at the 13.9 N m effort limit while the fit's inverse
-  dynamics torque stays at most 0.60 of it. A PD servo without torque feedforward needs more than
+  dynamics torque stays at most 0.62 of it. A PD servo without torque feedforward needs more than
   the inverse dynamics torque to follow the level-2 spline's accelerations on this light link;
   an acceleration limit (off by default) is the knob for it.
 expect: fail

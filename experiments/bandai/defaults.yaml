@@ -9,7 +9,7 @@ description: >-
   of another skeleton dialect. Expected pass, measured with --quick (9-11 s): every limit is
   certified, both levels are kept (RMS 0.030 -> 0.021 -> 0.020 rad) and the replay completes with
   every joint at most 0.83 of its stop threshold (the left wrist yaw, LARM_JOINT4). On the full
-  20 s window (not CI) every limit is certified too, but that wrist's servo saturates at 2.38 s and
+  20 s window (not CI) every limit is certified too, but that wrist's servo saturates at 2.33 s and
   trips the stop, as in byebye_defaults.
 expect: pass
 motion:

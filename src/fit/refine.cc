@@ -122,41 +122,53 @@ std::vector<RefineWindow> Pieces(const std::vector<RefineWindow>& windows, int m
 CubicSpline BlendPieces(const CubicSpline& base, const CubicSpline& refit, const std::vector<RefineWindow>& windows,
                         int min_piece_points, const RobotModel& robot, InverseDynamics& dynamics,
                         const LimitOptions& limits, double rate_hz, std::vector<double>* steps) {
-  constexpr int kBisectionSteps = 12;  // step resolution 2^-12
+  constexpr int kBisectionSteps = 12;  // step resolution 2^-12 of what is left
+  // Later passes retry the pieces held back, once the pieces after them have
+  // moved (torque couples the joints): on the salsa clips the second and
+  // third lowered the level-2 RMS by 1-2%, later ones by under 0.5%.
+  constexpr int kMaxPasses = 3;
   CubicSpline blend = base;
-  steps->clear();
-  for (const RefineWindow& piece : Pieces(windows, min_piece_points)) {
-    const int j = base.JointIndex(piece.joint);
-    // spans the piece's control points touch (span k uses p_k..p_k+3)
-    int first_span = std::max(0, piece.first_control_point - 3);
-    // the sub-spline's torque grid must be the whole one's: start on it
-    while (first_span > 0 && !OnGrid(first_span * base.knot_period_s() * rate_hz)) --first_span;
-    const int last_span = std::min(base.num_spans() - 1, piece.last_control_point);
-    const Certificate before = SpanCertificate(blend, first_span, last_span, robot, dynamics, limits, rate_hz);
-    const auto from = base.control_points().block(piece.first_control_point, j, piece.free_control_points, 1);
-    const auto to = refit.control_points().block(piece.first_control_point, j, piece.free_control_points, 1);
-    // the blend with this piece at step alpha, if it keeps the limits
-    auto try_step = [&](double alpha) {
-      CubicSpline candidate = blend;
-      candidate.mutable_control_points().block(piece.first_control_point, j, piece.free_control_points, 1) =
-          from + alpha * (to - from);
-      const bool keeps =
-          BrokenLimits(before, SpanCertificate(candidate, first_span, last_span, robot, dynamics, limits, rate_hz))
-              .empty();
-      if (keeps) blend = std::move(candidate);
-      return keeps;
-    };
-    double feasible = 0.0;
-    if (try_step(1.0)) {
-      feasible = 1.0;
-    } else {
-      double infeasible = 1.0;
-      for (int step = 0; step < kBisectionSteps; ++step) {
-        const double alpha = 0.5 * (feasible + infeasible);
-        (try_step(alpha) ? feasible : infeasible) = alpha;
+  const std::vector<RefineWindow> pieces = Pieces(windows, min_piece_points);
+  steps->assign(pieces.size(), 0.0);
+  for (int pass = 0; pass < kMaxPasses; ++pass) {
+    bool moved = false;
+    for (std::size_t p = 0; p < pieces.size(); ++p) {
+      const RefineWindow& piece = pieces[p];
+      if ((*steps)[p] == 1.0) continue;
+      const int j = base.JointIndex(piece.joint);
+      // spans the piece's control points touch (span k uses p_k..p_k+3)
+      int first_span = std::max(0, piece.first_control_point - 3);
+      // the sub-spline's torque grid must be the whole one's: start on it
+      while (first_span > 0 && !OnGrid(first_span * base.knot_period_s() * rate_hz)) --first_span;
+      const int last_span = std::min(base.num_spans() - 1, piece.last_control_point);
+      const Certificate before = SpanCertificate(blend, first_span, last_span, robot, dynamics, limits, rate_hz);
+      const auto from = base.control_points().block(piece.first_control_point, j, piece.free_control_points, 1);
+      const auto to = refit.control_points().block(piece.first_control_point, j, piece.free_control_points, 1);
+      // the blend with this piece at step alpha, if it keeps the limits
+      auto try_step = [&](double alpha) {
+        CubicSpline candidate = blend;
+        candidate.mutable_control_points().block(piece.first_control_point, j, piece.free_control_points, 1) =
+            from + alpha * (to - from);
+        const bool keeps =
+            BrokenLimits(before, SpanCertificate(candidate, first_span, last_span, robot, dynamics, limits, rate_hz))
+                .empty();
+        if (keeps) blend = std::move(candidate);
+        return keeps;
+      };
+      double feasible = (*steps)[p];
+      if (try_step(1.0)) {
+        feasible = 1.0;
+      } else {
+        double infeasible = 1.0;
+        for (int step = 0; step < kBisectionSteps; ++step) {
+          const double alpha = 0.5 * (feasible + infeasible);
+          (try_step(alpha) ? feasible : infeasible) = alpha;
+        }
       }
+      moved |= feasible > (*steps)[p];
+      (*steps)[p] = feasible;
     }
-    steps->push_back(feasible);
+    if (!moved) break;
   }
   return blend;
 }

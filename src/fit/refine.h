@@ -94,7 +94,8 @@ std::vector<RefineWindow> MapWindows(const std::vector<JointInterval>& errors,
 // 2^-12) from base towards refit such that the spans its control points
 // touch keep every limit they met and peak no higher on those they did not,
 // certified on those spans (from one on the 200 Hz grid) with every joint
-// and the pieces before it in place. Angle, velocity and acceleration are
+// and the other pieces as they stand. Up to three passes: a later one tries
+// to lengthen the steps of the pieces held back, from where they are. Angle, velocity and acceleration are
 // convex in the control points, so for them the step is the largest one;
 // torque is not, and the bisection finds a feasible step. `steps` gets each
 // piece's alpha. Control points outside the windows are base's, bit for bit.
