@@ -18,13 +18,13 @@ std::vector<std::vector<SkeletonSegment>> HumanSkeleton(const RetargetResult& mo
   const JointTrajectory pose = ReorderJoints(ref, robot.JointNames());
   const ArmGeometry arms = ArmGeometryFromModel(robot);
   const Eigen::Vector3d shoulders[2] = {arms.right_shoulder, arms.left_shoulder};
+  const Eigen::Vector3d mid = 0.5 * (shoulders[0] + shoulders[1]);
   skeleton.reserve(time_s.size());
   for (Eigen::Index k = 0; k < time_s.size(); ++k) {
     const double at = std::round((time_s[k] - ref.t0_s) * ref.rate_hz);
     const int i = static_cast<int>(std::clamp(at, 0.0, static_cast<double>(n - 1)));
     Eigen::Isometry3d chest = robot.ChestToWorld(pose.angles.row(i).transpose());
     chest.pretranslate(Eigen::Vector3d(0.0, kSkeletonBesideM, 0.0));
-    const Eigen::Vector3d mid = 0.5 * (shoulders[0] + shoulders[1]);
     std::vector<SkeletonSegment> segments = {{chest * shoulders[0], chest * shoulders[1]},
                                              {chest * mid, chest * Eigen::Vector3d(mid.x(), 0.0, -kSpineM)},
                                              {chest * mid, chest * Eigen::Vector3d(mid.x(), 0.0, mid.z() + kNeckM)}};

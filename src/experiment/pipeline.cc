@@ -48,10 +48,8 @@ void Crop(RetargetResult& motion, double duration_s) {
   const int keep = std::min(t.num_samples(), static_cast<int>(std::floor(duration_s * t.rate_hz + 1e-9)) + 1);
   if (keep >= t.num_samples()) return;
   t.angles.conservativeResize(keep, Eigen::NoChange);
-  if (motion.hands.right.rows() > keep) motion.hands.right.conservativeResize(keep, Eigen::NoChange);
-  if (motion.hands.left.rows() > keep) motion.hands.left.conservativeResize(keep, Eigen::NoChange);
-  if (motion.elbows.right.rows() > keep) motion.elbows.right.conservativeResize(keep, Eigen::NoChange);
-  if (motion.elbows.left.rows() > keep) motion.elbows.left.conservativeResize(keep, Eigen::NoChange);
+  for (Eigen::MatrixXd* points : {&motion.hands.right, &motion.hands.left, &motion.elbows.right, &motion.elbows.left})
+    if (points->rows() > keep) points->conservativeResize(keep, Eigen::NoChange);
 }
 
 void CheckJoints(const ExperimentConfig& config, const std::string& key, const std::vector<std::string>& names,

@@ -11,15 +11,6 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-const char* SolverName(SolverKind s) {
-  switch (s) {
-    case SolverKind::kAlm: return "alm";
-    case SolverKind::kThesis: return "thesis";
-    case SolverKind::kNone: return "none";
-  }
-  return "?";
-}
-
 Json Optional(const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); }
 
 Json Check(const LimitCheck& c) {

@@ -54,15 +54,6 @@ void ValidateOptions(const JointTrajectory& reference, const FitOptions& options
     throw std::invalid_argument("fit.hand.weight = " + Num(options.hand.weight) + " must be >= 0");
 }
 
-const char* SolverName(SolverKind kind) {
-  switch (kind) {
-    case SolverKind::kAlm: return "alm";
-    case SolverKind::kThesis: return "thesis";
-    case SolverKind::kNone: return "none";
-  }
-  return "?";
-}
-
 }  // namespace
 
 TrackingErrors MeasureTrackingErrors(const JointTrajectory& reference, const CubicSpline& spline,

@@ -12,6 +12,15 @@
 namespace odori {
 
 enum class SolverKind { kAlm, kThesis, kNone };
+// The config spelling of a solver: "alm", "thesis", "none".
+inline const char* SolverName(SolverKind kind) {
+  switch (kind) {
+    case SolverKind::kAlm: return "alm";
+    case SolverKind::kThesis: return "thesis";
+    case SolverKind::kNone: return "none";
+  }
+  return "?";
+}
 enum class VelocityMode { kExact, kThesis };   // exact span peak | begin+middle only
 enum class TorqueSamples { kAll, kKnots };     // every 200 Hz sample | span starts
 

@@ -144,16 +144,16 @@ CubicSpline BlendPieces(const CubicSpline& base, const CubicSpline& refit, const
       const Certificate before = SpanCertificate(blend, first_span, last_span, robot, dynamics, limits, rate_hz);
       const auto from = base.control_points().block(piece.first_control_point, j, piece.free_control_points, 1);
       const auto to = refit.control_points().block(piece.first_control_point, j, piece.free_control_points, 1);
-      // the blend with this piece at step alpha, if it keeps the limits
+      // this piece of the blend at step alpha, kept if it keeps the limits
+      auto points = blend.mutable_control_points().block(piece.first_control_point, j, piece.free_control_points, 1);
       auto try_step = [&](double alpha) {
-        CubicSpline candidate = blend;
-        candidate.mutable_control_points().block(piece.first_control_point, j, piece.free_control_points, 1) =
-            from + alpha * (to - from);
-        const bool keeps =
-            BrokenLimits(before, SpanCertificate(candidate, first_span, last_span, robot, dynamics, limits, rate_hz))
-                .empty();
-        if (keeps) blend = std::move(candidate);
-        return keeps;
+        const Eigen::VectorXd held = points;
+        points = from + alpha * (to - from);
+        if (BrokenLimits(before, SpanCertificate(blend, first_span, last_span, robot, dynamics, limits, rate_hz))
+                .empty())
+          return true;
+        points = held;
+        return false;
       };
       double feasible = (*steps)[p];
       if (try_step(1.0)) {
