@@ -1,6 +1,8 @@
 odori_add_test(robot_test
   SOURCES
     collision_test.cc
+    convex_distance_test.cc
+    self_collision_test.cc
     hand_kinematics_test.cc
     inverse_dynamics_test.cc
     joint_table_test.cc
