@@ -2,6 +2,7 @@
 # PNG frames, the MP4 through the ffmpeg program, the contact sheet.
 # Links libOSMesa only, never libGL (see osmesa_context.h).
 add_library(odori_render
+  contact_highlight.cc
   contact_sheet.cc
   frame_schedule.cc
   ghost_geoms.cc

@@ -6,6 +6,7 @@
 #include <mutex>
 #include <string>
 
+#include "render/contact_highlight.h"
 #include "render/ghost_geoms.h"
 #include "render/osmesa_context.h"
 #include "render/render_replay.h"
@@ -120,6 +121,8 @@ void OffscreenRenderer::Render(const FrameContent& content, RgbImage* image) {
   mj_kinematics(m, r.data);
   mj_camlight(m, r.data);
   mjv_updateScene(m, r.data, &r.option, nullptr, &r.camera, mjCAT_ALL, &r.scene);
+  // the links of a self-contact, before the ghost copies are added
+  HighlightBodies(m, content.contact_bodies, &r.scene);
 
   // the commanded pose as a translucent ghost
   if (content.ghost_qpos.size() != 0) {

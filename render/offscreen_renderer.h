@@ -16,9 +16,10 @@
 namespace odori {
 
 struct FrameContent {
-  Eigen::VectorXd qpos;           // the simulated robot, full qpos of the scene
-  Eigen::VectorXd ghost_qpos;     // the commanded pose; empty = no ghost
-  std::vector<Segment> skeleton;  // human segments in the world [m]; may be empty
+  Eigen::VectorXd qpos;             // the simulated robot, full qpos of the scene
+  Eigen::VectorXd ghost_qpos;       // the commanded pose; empty = no ghost
+  std::vector<Segment> skeleton;    // human segments in the world [m]; may be empty
+  std::vector<int> contact_bodies;  // body ids of the scene drawn red (a self-contact stop); may be empty
   OverlayText overlay;
 };
 

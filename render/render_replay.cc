@@ -90,6 +90,10 @@ void Validate(const RenderInput& input, const RenderOptions& options, const std:
   }
   if (input.stop_time_s && !std::isfinite(*input.stop_time_s))
     throw BadInput("render input stop_time_s is not finite");
+  if (input.stop_body1.empty() != input.stop_body2.empty() ||
+      (!input.stop_body1.empty() && !input.stop_time_s))
+    throw BadInput("render input self-contact '" + input.stop_body1 + "'-'" + input.stop_body2 +
+                   "' needs both bodies and a stop_time_s");
 }
 
 Eigen::VectorXd Interpolate(const Eigen::MatrixXd& rows, const FrameSample& f) {
@@ -99,7 +103,8 @@ Eigen::VectorXd Interpolate(const Eigen::MatrixXd& rows, const FrameSample& f) {
 
 // Everything one frame shows, from the replay at the frame's instant.
 FrameContent MakeFrameContent(const RenderInput& input, const RenderOptions& options, const SceneModel& scene,
-                              const std::vector<int>& addresses, const FrameSample& f) {
+                              const std::vector<int>& addresses, const std::vector<int>& contact_bodies,
+                              const FrameSample& f) {
   FrameContent content;
   content.qpos = scene.Qpos(addresses, Interpolate(input.actual, f));
   if (input.commanded.size() != 0)
@@ -114,8 +119,9 @@ FrameContent MakeFrameContent(const RenderInput& input, const RenderOptions& opt
                                        : a[s]);
     }
   }
-  content.overlay =
-      MakeOverlayText(f.time_s, input.clip_name, input.verdict, input.stop_time_s, input.stop_joint);
+  if (f.after_stop) content.contact_bodies = contact_bodies;
+  content.overlay = MakeOverlayText(f.time_s, input.clip_name, input.verdict, input.stop_time_s,
+                                    input.stop_joint, input.stop_body1, input.stop_body2);
   return content;
 }
 
@@ -160,6 +166,9 @@ RenderStats RenderReplay(const RenderInput& input, const RenderOptions& options,
   const SceneModel scene = SceneModel::Load(input.scene_path, settings);
   const int camera_id = scene.CameraId(options.camera);
   const std::vector<int> addresses = scene.QposAddresses(input.joint_names);
+  std::vector<int> contact_bodies;
+  if (!input.stop_body1.empty())
+    contact_bodies = {scene.BodyId(input.stop_body1), scene.BodyId(input.stop_body2)};
 
   const FrameSchedule schedule =
       MakeFrameSchedule(input.time_s, input.stop_time_s, options.fps, options.max_duration_s);
@@ -234,7 +243,8 @@ RenderStats RenderReplay(const RenderInput& input, const RenderOptions& options,
                                [&] { return queue.abort || k < queue.next_to_consume + kFramesInFlight; });
             if (queue.abort) return;
           }
-          renderer.Render(MakeFrameContent(input, options, scene, addresses, schedule.frames[k]), &image);
+          renderer.Render(
+              MakeFrameContent(input, options, scene, addresses, contact_bodies, schedule.frames[k]), &image);
           if (options.write_frames)
             WritePng((frames_partial / FrameFileName(k)).string(), image, options.png_compression);
           std::lock_guard<std::mutex> lock(queue.mutex);

@@ -62,8 +62,11 @@ struct RenderInput {
   Eigen::VectorXd time_s;                // control samples [s]
   Eigen::MatrixXd actual;                // simulated joint angles [rad]
   Eigen::MatrixXd commanded;             // the reference (ghost) [rad]; empty = no ghost
-  std::optional<double> stop_time_s;     // servo stop, if any
+  std::optional<double> stop_time_s;     // servo or self-contact stop, if any
   std::string stop_joint;
+  // a self-contact stop: the two bodies that touched, drawn red from the stop
+  // on (names of the scene's bodies); empty for a servo stop
+  std::string stop_body1, stop_body2;
   // optional human skeleton: per sample, segment endpoints in the world [m]
   std::vector<std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>>> skeleton;
 };
@@ -76,8 +79,10 @@ struct RenderStats {
 };
 
 // Draws each frame at t = t0 + k / fps (t0 = input.time_s(0)) up to the last
-// sample, or, after a servo stop, up to stop_time_s + 1 s (the pose at the stop held),
-// then writes into out_dir (which must exist): frames/000000.png ... (the
+// sample, or, after a stop, up to stop_time_s + 1 s (the pose at the stop held).
+// From a self-contact stop on (stop_body1/2 set), the geoms of those two
+// bodies are drawn red (render/contact_highlight.h) and the banner names them.
+// Then writes into out_dir (which must exist): frames/000000.png ... (the
 // folder is replaced as a whole), video.mp4 and contact_sheet.png. Each file
 // appears only when complete (temporary names, then rename). Deterministic:
 // the same input and options give byte-identical PNGs, whatever `threads`.

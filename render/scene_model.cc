@@ -75,6 +75,14 @@ int SceneModel::CameraId(const std::string& name) const {
                                                     " (cameras: " + (names.empty() ? "none" : names) + ")");
 }
 
+int SceneModel::BodyId(const std::string& name) const {
+  const int id = mj_name2id(model_.get(), mjOBJ_BODY, name.c_str());
+  if (id >= 0) return id;
+  throw RenderError(
+      RenderErrorKind::kBadInput,
+      "body '" + name + "' of the replay's self-contact is not a body of the render scene " + origin_);
+}
+
 std::vector<int> SceneModel::QposAddresses(const std::vector<std::string>& joint_names) const {
   std::vector<int> addresses;
   for (const std::string& name : joint_names) {

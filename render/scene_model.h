@@ -40,6 +40,10 @@ class SceneModel {
   // scene's cameras when `name` is not one of them.
   int CameraId(const std::string& name) const;
 
+  // Id of the named body. @throws RenderError(kBadInput) naming the body and
+  // the scene when the scene has no such body.
+  int BodyId(const std::string& name) const;
+
   // qpos address of each joint name (hinge or slide joints).
   // @throws RenderError(kBadInput) for a name the scene lacks or another joint type.
   std::vector<int> QposAddresses(const std::vector<std::string>& joint_names) const;

@@ -69,6 +69,8 @@ int RunRenderCommand(const RenderCommandOptions& options) {
   if (summary.contains("replay") && summary["replay"].contains("stop") && summary["replay"]["stop"].is_object()) {
     input.stop_time_s = summary["replay"]["stop"].value("time_s", 0.0);
     input.stop_joint = summary["replay"]["stop"].value("joint", std::string());
+    input.stop_body1 = summary["replay"]["stop"].value("body1", std::string());  // a self-contact
+    input.stop_body2 = summary["replay"]["stop"].value("body2", std::string());
   }
   RenderOptions render = config.render.options;
   if (options.camera) render.camera = *options.camera;

@@ -175,6 +175,8 @@ RunOutcome RunExperiment(const ExperimentConfig& config, const RunOptions& optio
     if (replay.stop) {
       input.stop_time_s = replay.stop->time_s;
       input.stop_joint = replay.stop->joint;
+      input.stop_body1 = replay.stop->body1;  // set for a self-contact only
+      input.stop_body2 = replay.stop->body2;
     }
     if (config.render.options.draw_skeleton) input.skeleton = HumanSkeleton(motion, robot, replay.time_s);
     record.render = RenderReplay(input, config.render.options, dir.temp_path());

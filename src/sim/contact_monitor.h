@@ -21,8 +21,10 @@ class ContactMonitor {
   // Scans d->contact (as computed by the last mj_forward / mj_step of `d`)
   // for contacts with distance <= 0 between geoms of two different bodies,
   // neither of them the world body (id 0: floor, scene). A body pair seen for
-  // the first time is recorded with `time_s` [s] and the bodies' names, the
-  // lower body id first. Returns the number of new pairs.
+  // the first time is recorded with `time_s` [s], the bodies' names (the
+  // lower body id first) and the geoms of its deepest contact in `d` (name,
+  // else "geom<id>"). Returns the number of new pairs: they are the last
+  // entries of events().
   int Scan(const mjModel* m, const mjData* d, double time_s);
 
   // New pairs in order of first touch (ties in body-id order).

@@ -233,10 +233,16 @@ ReplayResult Replay(const RobotModel& robot, const JointTrajectory& commanded, c
     return CheckStop(commanded.time(k), model_names, command_now, actual_now, thresholds, monitored);
   };
 
+  // a link touching another link stops the replay at the touching state
   ContactMonitor contacts;
-  contacts.Scan(m, d, commanded.t0_s);
+  auto contact_stop = [&](int fresh) -> std::optional<StopEvent> {
+    if (fresh == 0 || !options.self_contact_stops) return std::nullopt;
+    return SelfContactStop(contacts.events()[contacts.events().size() - fresh]);
+  };
+  const int touching_at_start = contacts.Scan(m, d, commanded.t0_s);
   apply_servo(0, 0.0);
   std::optional<StopEvent> stop = record(0);
+  if (!stop.has_value()) stop = contact_stop(touching_at_start);
 
   // control periods k -> k+1, each a whole number of physics steps
   for (int k = 0; k + 1 < num_samples && !stop.has_value(); ++k) {
@@ -251,10 +257,17 @@ ReplayResult Replay(const RobotModel& robot, const JointTrajectory& commanded, c
         stop = StopEvent{step_start, "", 0.0, 0.0, failure};
         break;
       }
-      contacts.Scan(m, d, step_start);
+      // mj_step detected contacts on the state at step_start
+      stop = contact_stop(contacts.Scan(m, d, step_start));
+      if (stop.has_value()) break;
     }
     if (stop.has_value()) break;
     stop = record(k + 1);
+  }
+  // the final state has not been through collision detection yet
+  if (!stop.has_value() && num_samples > 1) {
+    mj_forward(m, d);
+    stop = contact_stop(contacts.Scan(m, d, commanded.time(num_samples - 1)));
   }
 
   // trim to the rows replayed and summarize per joint

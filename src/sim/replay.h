@@ -28,6 +28,9 @@ struct ReplayOptions {
   double stop_fraction_of_range = 0.02;  // threshold = fraction * range
   std::optional<double> stop_rad;        // absolute threshold, overrides the fraction
   bool self_collision = true;            // false disables all contacts
+  // A contact between two links of the robot stops the replay (reason
+  // kStopReasonSelfContact) when true; when false it is only logged.
+  bool self_contact_stops = true;
   // The servo's D term acts on the velocity error (qd_ref - qd) when true, on
   // -qd alone (a plain position servo) when false. Without it the D term alone
   // lags a ramp of speed v by kd/kp * v (0.23 s * v at HRP-2's shoulder yaw).
@@ -36,15 +39,21 @@ struct ReplayOptions {
 
 struct StopEvent {
   double time_s = 0.0;
-  std::string joint;  // empty when the stop is a simulator failure
+  std::string joint;  // empty for a self-contact or a simulator failure
   double error_rad = 0.0;
   double threshold_rad = 0.0;
-  std::string reason;  // "tracking error" or MuJoCo's warning
+  // kStopReasonTrackingError, kStopReasonSelfContact (sim/stop_rule.h) or MuJoCo's warning
+  std::string reason;
+  // a self-contact: the two links (lower body id first) and their deepest
+  // touching geoms; empty otherwise ({}: the shorter StopEvent{...} stays warning-free)
+  std::string body1{}, body2{};
+  std::string geom1{}, geom2{};
 };
 
 struct ContactEvent {
   double time_s = 0.0;  // first time the pair touched
   std::string body1, body2;
+  std::string geom1, geom2;  // the pair's deepest contact at that time: geom of body1, of body2
 };
 
 struct JointReplayStats {
@@ -100,8 +109,17 @@ struct ReplayResult {
 // step ends it as a failure: stop.joint empty, stop.reason names the warning,
 // stop.time_s is the start of the failing step (the rows end at the last
 // complete control sample).
-// Contacts between two robot bodies (not the world) are reported once per
-// pair, time = the start of the step whose collision detection found them.
+// Contacts (distance <= 0) between two robot bodies (not the world) are
+// reported once per pair, time = the start of the step whose collision
+// detection found them: mj_step detects on the state it starts from, so this
+// is the time of the touching state (t0 for the initial pose; the final state
+// is checked by one mj_forward after the last step). With
+// self_contact_stops, the first such contact ends the replay (completed =
+// false, stop.reason = kStopReasonSelfContact, stop.body1/body2/geom1/geom2
+// and stop.time_s as in its ContactEvent, which is also logged). The rows
+// kept are the control samples at or before stop.time_s: the stop lies in
+// [t_k, t_k + period) after the last row k. A tracking-error stop at the same
+// sample wins over a contact found in the step starting from it.
 // Per-joint peak torque is over every physics step; the matrices hold one row
 // per control sample replayed.
 //

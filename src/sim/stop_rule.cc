@@ -51,4 +51,15 @@ std::optional<StopEvent> CheckStop(double time_s, const std::vector<std::string>
   return stop;
 }
 
+StopEvent SelfContactStop(const ContactEvent& contact) {
+  StopEvent stop;
+  stop.time_s = contact.time_s;
+  stop.reason = kStopReasonSelfContact;
+  stop.body1 = contact.body1;
+  stop.body2 = contact.body2;
+  stop.geom1 = contact.geom1;
+  stop.geom2 = contact.geom2;
+  return stop;
+}
+
 }  // namespace odori

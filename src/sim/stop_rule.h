@@ -1,6 +1,7 @@
 // StopRule: HRP-2's tracking-error stop (thesis ch. 1.2: "1 or 2 percent of
-// joint moving range"; hrpsys SoftErrorLimiter: 0.2 rad), as pure functions so
-// the rule is testable without a simulation.
+// joint moving range"; hrpsys SoftErrorLimiter: 0.2 rad) and the self-contact
+// stop (a link touching another link is the damage the stop exists to
+// prevent), as pure functions so the rules are testable without a simulation.
 #pragma once
 
 #include <Eigen/Core>
@@ -14,6 +15,7 @@
 namespace odori {
 
 inline constexpr char kStopReasonTrackingError[] = "tracking error";
+inline constexpr char kStopReasonSelfContact[] = "self-contact";
 
 // The stop threshold of one joint [rad]: options.stop_rad when set, else
 // options.stop_fraction_of_range * joint.range().
@@ -32,5 +34,9 @@ double StopThreshold(const JointInfo& joint, const ReplayOptions& options);
 std::optional<StopEvent> CheckStop(double time_s, const std::vector<std::string>& joint_names,
                                    const Eigen::VectorXd& commanded, const Eigen::VectorXd& actual,
                                    const Eigen::VectorXd& threshold, const std::vector<bool>& monitored);
+
+// The stop for a link-against-link contact: its time, bodies and geoms,
+// reason kStopReasonSelfContact, no joint (error and threshold 0).
+StopEvent SelfContactStop(const ContactEvent& contact);
 
 }  // namespace odori

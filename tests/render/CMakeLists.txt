@@ -1,5 +1,6 @@
 odori_add_test(render_test
   SOURCES
+    contact_highlight_test.cc
     contact_sheet_test.cc
     frame_schedule_test.cc
     offscreen_renderer_test.cc

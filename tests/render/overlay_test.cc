@@ -25,5 +25,16 @@ TEST(OverlayTest, NamesTheStoppedJointFromTheStopOn) {
   EXPECT_THAT(simulator.stop_banner, HasSubstr("simulator failure"));
 }
 
+TEST(OverlayTest, NamesBothLinksOfASelfContactFromTheStopOn) {
+  const OverlayText before = MakeOverlayText(6.4, "demo", "fail", 6.41, "", "RARM_LINK5", "LARM_LINK5");
+  EXPECT_TRUE(before.stop_banner.empty());
+  const OverlayText at = MakeOverlayText(6.41, "demo", "fail", 6.41, "", "RARM_LINK5", "LARM_LINK5");
+  EXPECT_EQ(at.stop_banner, "SELF-CONTACT at 6.410 s\nRARM_LINK5-LARM_LINK5");
+  const OverlayText after = MakeOverlayText(7.0, "demo", "fail", 6.41, "", "RARM_LINK5", "LARM_LINK5");
+  EXPECT_EQ(after.stop_banner, at.stop_banner);
+  // without bodies a stop without joint is still a simulator failure
+  EXPECT_THAT(MakeOverlayText(7.0, "demo", "fail", 6.41, "").stop_banner, HasSubstr("simulator failure"));
+}
+
 }  // namespace
 }  // namespace odori

@@ -26,6 +26,8 @@ constexpr char kStage[] = "scenes/stage.xml";
 constexpr int kMinDistinctColours = 1000;  // lit, textured, shaded
 constexpr int kMinRobotPixels = 5000;      // the white shell covers much of the 640x480 view
 constexpr int kMinGhostPixels = 500;
+constexpr int kMinHandRedPixels = 100;  // both hands at 320x240 from the front camera
+constexpr int kMaxStrayRedPixels = 5;
 
 // The robot's shell and stand are near white; the sky and floor never are.
 bool IsWhitish(const uint8_t* p) {
@@ -102,6 +104,62 @@ TEST(StageRenderTest, ThreeFrameDemoShowsRobotAndGhost) {
     EXPECT_GT(ghost_outside, kMinGhostPixels) << frame;
   }
   EXPECT_EQ(ProbeVideo(dir.file("apart/video.mp4")).at("nb_read_frames"), "3");
+}
+
+// Red-dominant pixels: the highlighted links (nothing else on the stage is red).
+bool IsRedDominant(const uint8_t* p) { return p[0] > 100 && p[0] > 2 * p[1] && p[0] > 2 * p[2]; }
+
+TEST(StageRenderTest, ASelfContactStopDrawsBothHandsRedFromTheStopOn) {
+  TempDir dir;
+  RenderOptions options;
+  options.width = 320;
+  options.height = 240;
+  options.fps = 10.0;
+  options.write_video = false;
+  options.write_contact_sheet = false;
+  options.max_duration_s = 0.3;  // frames at 0, 0.1, 0.2, 0.3 s
+  RenderInput contact = Demo(0.0);
+  contact.verdict = "fail";
+  contact.stop_time_s = 0.1;
+  contact.stop_body1 = "RARM_LINK5";
+  contact.stop_body2 = "LARM_LINK5";
+  RenderInput servo = contact;  // the same stop, but a joint's
+  servo.stop_body1.clear();
+  servo.stop_body2.clear();
+  servo.stop_joint = "RARM_JOINT3";
+  fs::create_directory(dir.path() / "contact");
+  fs::create_directory(dir.path() / "servo");
+  EXPECT_EQ(RenderReplay(contact, options, dir.file("contact")).frames, 4);
+  EXPECT_EQ(RenderReplay(servo, options, dir.file("servo")).frames, 4);
+  const auto frame = [&](const char* run, const char* name) {
+    return ReadPng((dir.path() / run / "frames" / name).string());
+  };
+  // before the stop: no red anywhere; from the stop on: both hands red
+  EXPECT_LT(CountPixels(frame("contact", "000000.png"), IsRedDominant), kMaxStrayRedPixels);
+  for (const char* name : {"000001.png", "000003.png"}) {
+    EXPECT_GT(CountPixels(frame("contact", name), IsRedDominant), kMinHandRedPixels) << name;
+    EXPECT_LT(CountPixels(frame("servo", name), IsRedDominant), kMaxStrayRedPixels) << name;
+  }
+  // the red is both hands: one on each side of the image centre
+  const RgbImage at_stop = frame("contact", "000001.png");
+  int left = 0, right = 0;
+  for (int y = 0; y < at_stop.height; ++y)
+    for (int x = 0; x < at_stop.width; ++x)
+      (x < at_stop.width / 2 ? left : right) += IsRedDominant(at_stop.at(x, y)) ? 1 : 0;
+  EXPECT_GT(left, kMinHandRedPixels / 4);
+  EXPECT_GT(right, kMinHandRedPixels / 4);
+  // an unknown link is a bad input, before any output
+  RenderInput unknown = contact;
+  unknown.stop_body2 = "LARM_LINK9";
+  fs::create_directory(dir.path() / "unknown");
+  try {
+    RenderReplay(unknown, options, dir.file("unknown"));
+    ADD_FAILURE() << "expected RenderError";
+  } catch (const RenderError& e) {
+    EXPECT_EQ(e.exit_status(), 2);
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("body 'LARM_LINK9'"));
+  }
+  EXPECT_TRUE(fs::is_empty(dir.path() / "unknown"));
 }
 
 TEST(StageRenderTest, AllNamedCamerasExist) {

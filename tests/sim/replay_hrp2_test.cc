@@ -1,7 +1,8 @@
 // Replay on the real HRP-2 upper body (models/hrp2_upper.xml): a gentle dance
 // is tracked, a reference twice a joint's velocity limit is stopped naming the
-// joint, the right forearm driven into the chest is reported and stopped, and
-// the output is bit-identical between runs.
+// joint, the right forearm driven into the chest and the right hand driven
+// into the left hand are self-contact stops, and the output is bit-identical
+// between runs.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -9,6 +10,7 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <memory>
 
 #include "robot/robot_model.h"
 #include "sim/replay.h"
@@ -25,6 +27,11 @@ constexpr double kTorqueTolerance = 1e-9;  // [N m]
 // collision check of the model along the path, elbow -2.1 rad) [rad]
 constexpr double kFirstTouchYaw = 0.7;
 constexpr double kFirstTouchYawTolerance = 0.05;
+// the palms first touch at this right shoulder yaw (static collision check of
+// the model along the path of HandIntoHand(): between 0.72 and 0.73 rad) [rad]
+constexpr double kPalmTouchYaw = 0.725;
+constexpr double kPalmTouchYawTolerance = 0.02;
+constexpr double kTimeTolerance = 1e-12;  // [s]
 
 class Hrp2ReplayTest : public testing::MujocoWarningTest {
  protected:
@@ -75,6 +82,41 @@ class Hrp2ReplayTest : public testing::MujocoWarningTest {
       if (j == elbow) return -2.1;
       return rest;
     });
+  }
+  // both arms straight forward (shoulder pitch -pi/2), elbows bent -1.5 rad so
+  // the forearms point inward; the left arm holds its shoulder yaw at -0.75
+  // rad, the right one yaws inward from 0 to `right_yaw` in 1.5 s: the right
+  // palm runs into the left palm (fingers opened away, hands at -0.9 / 0.9).
+  static JointTrajectory HandIntoHand(double right_yaw) {
+    const RobotModel& robot = Robot();
+    const std::map<std::string, double> pose{
+        {"RARM_JOINT0", -M_PI / 2}, {"LARM_JOINT0", -M_PI / 2}, {"RARM_JOINT1", 0.0},
+        {"LARM_JOINT1", 0.0},       {"RARM_JOINT3", -1.5},      {"LARM_JOINT3", -1.5},
+        {"LARM_JOINT2", -0.75},     {"RARM_JOINT6", -0.9},      {"LARM_JOINT6", 0.9}};
+    const int yaw = robot.JointIndex("RARM_JOINT2");
+    return Motion(2.5, [&](double t, int j, double rest) {
+      if (j == yaw) return CosineMove(t, 0.0, right_yaw, 0.25, 1.5);
+      const auto it = pose.find(robot.joints()[j].name);
+      return it != pose.end() ? it->second : rest;
+    });
+  }
+  // Whether the model at the replay's actual angles of row `row` has
+  // RARM_LINK5 touching LARM_LINK5 (a static collision check).
+  static bool PalmsTouch(const ReplayResult& result, int row) {
+    const mjModel* m = Robot().model();
+    std::unique_ptr<mjData, void (*)(mjData*)> d(mj_makeData(m), mj_deleteData);
+    for (size_t c = 0; c < result.joint_names.size(); ++c)
+      d->qpos[Robot().Joint(result.joint_names[c]).qpos_adr] = result.actual(row, static_cast<int>(c));
+    mj_forward(m, d.get());
+    const int right = mj_name2id(m, mjOBJ_BODY, "RARM_LINK5");
+    const int left = mj_name2id(m, mjOBJ_BODY, "LARM_LINK5");
+    for (int i = 0; i < d->ncon; ++i) {
+      const int b1 = m->geom_bodyid[d->contact[i].geom1], b2 = m->geom_bodyid[d->contact[i].geom2];
+      if (d->contact[i].dist <= 0.0 && std::min(b1, b2) == std::min(right, left) &&
+          std::max(b1, b2) == std::max(right, left))
+        return true;
+    }
+    return false;
   }
 };
 
@@ -141,9 +183,69 @@ TEST_P(Hrp2VelocityTest, HalfTheVelocityLimitCompletes) {
 INSTANTIATE_TEST_SUITE_P(Joints, Hrp2VelocityTest,
                          ::testing::Values("RARM_JOINT3", "LARM_JOINT0", "RARM_JOINT1", "CHEST_JOINT0"));
 
-TEST_F(Hrp2ReplayTest, RightForearmIntoTheChestIsReportedAndStopsWhenBlocked) {
-  const JointTrajectory trajectory = ForearmIntoChest();
+TEST_F(Hrp2ReplayTest, RightHandIntoTheLeftHandIsASelfContactStop) {
+  const JointTrajectory trajectory = HandIntoHand(0.76);
   const ReplayResult result = Replay(Robot(), trajectory, ReplayOptions());
+  EXPECT_FALSE(result.completed);
+  ASSERT_TRUE(result.stop.has_value());
+  EXPECT_EQ(result.stop->reason, "self-contact");
+  EXPECT_EQ(result.stop->body1, "RARM_LINK5");
+  EXPECT_EQ(result.stop->body2, "LARM_LINK5");
+  EXPECT_EQ(result.stop->geom1, "RARM_palm");
+  EXPECT_EQ(result.stop->geom2, "LARM_palm");
+  EXPECT_TRUE(result.stop->joint.empty());
+  ASSERT_EQ(result.contacts.size(), 1u);
+  EXPECT_EQ(result.contacts[0].time_s, result.stop->time_s);
+  EXPECT_EQ(result.contacts[0].body1, "RARM_LINK5");
+
+  // the rows end at the last sample at or before the touch (t_k <= stop <
+  // t_k + period); a static check of the model agrees: no row before the stop
+  // touches, a row at the stop does; at the yaw where the static model first
+  // touches
+  const int last = static_cast<int>(result.time_s.size()) - 1;
+  ASSERT_GT(last, 0);
+  EXPECT_LE(result.time_s[last], result.stop->time_s + kTimeTolerance);
+  EXPECT_LT(result.stop->time_s, result.time_s[last] + 1.0 / kControlRateHz - kTimeTolerance);
+  for (int row = 0; row <= last; ++row)
+    EXPECT_EQ(PalmsTouch(result, row), result.time_s[row] >= result.stop->time_s - kTimeTolerance) << row;
+  const int yaw =
+      static_cast<int>(std::find(result.joint_names.begin(), result.joint_names.end(), "RARM_JOINT2") -
+                       result.joint_names.begin());
+  EXPECT_NEAR(result.actual(last, yaw), kPalmTouchYaw, kPalmTouchYawTolerance);
+
+  // with contacts only logged the hands press together briefly and the
+  // replay completes, the contact in its log at the same time
+  ReplayOptions log_only;
+  log_only.self_contact_stops = false;
+  const ReplayResult pressed = Replay(Robot(), trajectory, log_only);
+  EXPECT_TRUE(pressed.completed) << pressed.stop->reason << " " << pressed.stop->joint << " at "
+                                 << pressed.stop->time_s;
+  ASSERT_FALSE(pressed.contacts.empty());
+  EXPECT_EQ(pressed.contacts[0].time_s, result.stop->time_s);
+  EXPECT_EQ(pressed.contacts[0].body1, "RARM_LINK5");
+  EXPECT_EQ(pressed.contacts[0].body2, "LARM_LINK5");
+  // same rows up to the stop, and the first row from the stop on touches
+  ASSERT_GT(pressed.actual.rows(), last + 1);
+  EXPECT_EQ(pressed.actual.topRows(last + 1), result.actual);
+  const int first_touching = result.time_s[last] >= result.stop->time_s - kTimeTolerance ? last : last + 1;
+  EXPECT_TRUE(PalmsTouch(pressed, first_touching));
+}
+
+TEST_F(Hrp2ReplayTest, RightForearmIntoTheChestIsASelfContactStop) {
+  const ReplayResult result = Replay(Robot(), ForearmIntoChest(), ReplayOptions());
+  EXPECT_FALSE(result.completed);
+  ASSERT_TRUE(result.stop.has_value());
+  EXPECT_EQ(result.stop->reason, "self-contact");
+  EXPECT_EQ(result.stop->body1, "CHEST_LINK1");
+  EXPECT_EQ(result.stop->body2, "RARM_LINK3");
+}
+
+TEST_F(Hrp2ReplayTest, RightForearmIntoTheChestIsReportedAndStopsWhenBlocked) {
+  // with contacts only logged, the blocked arm trips the tracking-error stop
+  const JointTrajectory trajectory = ForearmIntoChest();
+  ReplayOptions log_only;
+  log_only.self_contact_stops = false;
+  const ReplayResult result = Replay(Robot(), trajectory, log_only);
   ASSERT_FALSE(result.contacts.empty());
   EXPECT_EQ(result.contacts[0].body1, "CHEST_LINK1");
   EXPECT_EQ(result.contacts[0].body2, "RARM_LINK3");
@@ -172,6 +274,7 @@ TEST_F(Hrp2ReplayTest, TwoRunsAreBitIdentical) {
   const JointTrajectory trajectory = ForearmIntoChest();
   ReplayOptions hrpsys;
   hrpsys.stop_rad = 0.2;  // long enough to include the contact
+  hrpsys.self_contact_stops = false;
   const ReplayResult a = Replay(Robot(), trajectory, hrpsys);
   const ReplayResult b = Replay(Robot(), trajectory, hrpsys);
   ASSERT_GT(a.actual.size(), 0);

@@ -195,12 +195,58 @@ TEST_F(ReplayTest, TwiceTheVelocityLimitIsStoppedNamingTheJoint) {
   }
 }
 
-TEST_F(ReplayTest, ForearmIntoTheChestIsReportedAndStopsWhenBlocked) {
-  // shoulder pitch forward from 0 to -1.2 rad in 3 s: the arm meets the chest
+// shoulder pitch forward from 0 to -1.2 rad in 3 s: the arm meets the chest
+JointTrajectory ForearmIntoChest() {
+  return MakeTrajectory(kArmJoints, 801,
+                        [](double t, int c) { return c == 0 ? CosineMove(t, 0.0, -1.2, 0.2, 3.0) : 0.0; });
+}
+
+TEST_F(ReplayTest, ForearmTouchingTheChestIsASelfContactStop) {
   const RobotModel robot = Arm();
-  const JointTrajectory trajectory = MakeTrajectory(
-      kArmJoints, 801, [](double t, int c) { return c == 0 ? CosineMove(t, 0.0, -1.2, 0.2, 3.0) : 0.0; });
-  const ReplayResult result = Replay(robot, trajectory, ReplayOptions());
+  const ReplayResult result = Replay(robot, ForearmIntoChest(), ReplayOptions());
+  EXPECT_FALSE(result.completed);
+  ASSERT_TRUE(result.stop.has_value());
+  EXPECT_EQ(result.stop->reason, "self-contact");
+  EXPECT_EQ(result.stop->body1, "lower");
+  EXPECT_EQ(result.stop->body2, "chest");
+  EXPECT_EQ(result.stop->geom2, "chest");
+  EXPECT_TRUE(result.stop->joint.empty());
+  // the stop is the first touch, logged as well
+  ASSERT_EQ(result.contacts.size(), 1u);
+  EXPECT_EQ(result.contacts[0].time_s, result.stop->time_s);
+  EXPECT_GT(result.stop->time_s, 0.2);
+  // rows end at the last control sample before the touch: t_k <= stop < t_k + period
+  const double last_row = result.time_s[result.time_s.size() - 1];
+  EXPECT_LE(last_row, result.stop->time_s + kTimeTolerance);
+  EXPECT_LT(result.stop->time_s, last_row + 1.0 / kControlRateHz - kTimeTolerance);
+  // the physics ran up to the end of the step that found the contact
+  EXPECT_NEAR(result.simulated_s, result.stop->time_s + ReplayOptions().physics_dt_s, kTimeTolerance);
+}
+
+TEST_F(ReplayTest, AnInitialPoseInContactStopsAtTheFirstSample) {
+  // shoulder pitched -1.2 rad: upper arm and forearm both inside the chest box
+  const ReplayResult result = Replay(Arm(), Still(-1.2, 0.0, 0.5), ReplayOptions());
+  EXPECT_FALSE(result.completed);
+  ASSERT_TRUE(result.stop.has_value());
+  EXPECT_EQ(result.stop->reason, "self-contact");
+  EXPECT_EQ(result.stop->time_s, 0.0);
+  EXPECT_EQ(result.time_s.size(), 1);
+  EXPECT_EQ(result.physics_steps, 0);
+  // both pairs are logged; the stop names the first in body-id order
+  ASSERT_EQ(result.contacts.size(), 2u);
+  EXPECT_EQ(result.contacts[0].body1, "upper");
+  EXPECT_EQ(result.contacts[1].body1, "lower");
+  EXPECT_EQ(result.stop->body1, "upper");
+  EXPECT_EQ(result.stop->body2, "chest");
+}
+
+TEST_F(ReplayTest, ForearmIntoTheChestIsReportedAndStopsWhenBlocked) {
+  // with contacts only logged, the blocked arm trips the tracking-error stop
+  const RobotModel robot = Arm();
+  const JointTrajectory trajectory = ForearmIntoChest();
+  ReplayOptions log_only;
+  log_only.self_contact_stops = false;
+  const ReplayResult result = Replay(robot, trajectory, log_only);
   ASSERT_FALSE(result.contacts.empty());
   EXPECT_EQ(result.contacts[0].body1, "lower");
   EXPECT_EQ(result.contacts[0].body2, "chest");
@@ -209,6 +255,13 @@ TEST_F(ReplayTest, ForearmIntoTheChestIsReportedAndStopsWhenBlocked) {
   ASSERT_TRUE(result.stop.has_value());
   EXPECT_EQ(result.stop->joint, "SHOULDER");
   EXPECT_GT(result.stop->time_s, result.contacts[0].time_s);
+  // up to the touch it is the same replay as the one the contact stopped
+  const ReplayResult stopped = Replay(robot, trajectory, ReplayOptions());
+  ASSERT_TRUE(stopped.stop.has_value());
+  EXPECT_EQ(stopped.stop->time_s, result.contacts[0].time_s);
+  const Eigen::Index rows = stopped.actual.rows();
+  ASSERT_GT(result.actual.rows(), rows);
+  EXPECT_EQ(stopped.actual, result.actual.topRows(rows));
 
   // the same motion without self-collision passes through and completes
   ReplayOptions no_collision;
@@ -257,7 +310,7 @@ double SteadyError(const ReplayResult& result) {
 }
 
 TEST_F(ReplayTest, LinearInterpolationTracksARampBetterThanHold) {
-  ArmSpec spec;
+  ArmSpec spec = NoChest();  // the ramp starts pitched into the chest box
   spec.gravity_z = 0.0;
   const RobotModel robot = Arm(spec);
   ReplayOptions hold;
@@ -274,7 +327,7 @@ TEST_F(ReplayTest, LinearInterpolationTracksARampBetterThanHold) {
 
 TEST_F(ReplayTest, WithoutVelocityFeedForwardTheDampingLagsARamp) {
   // a plain position servo lags a ramp of speed v by about kd / kp * v
-  ArmSpec spec;
+  ArmSpec spec = NoChest();  // the ramp starts pitched into the chest box
   spec.gravity_z = 0.0;
   const RobotModel robot = Arm(spec);
   ReplayOptions plain;

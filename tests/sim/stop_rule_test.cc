@@ -112,5 +112,35 @@ TEST_F(CheckStopTest, ANonFiniteAngleStops) {
   EXPECT_EQ(stop->joint, "C");
 }
 
+TEST(SelfContactStopTest, CarriesTheContactsTimeBodiesAndGeomsAndNoJoint) {
+  ContactEvent contact;
+  contact.time_s = 6.41;
+  contact.body1 = "RARM_LINK5";
+  contact.body2 = "LARM_LINK5";
+  contact.geom1 = "RARM_palm";
+  contact.geom2 = "LARM_palm";
+  const StopEvent stop = SelfContactStop(contact);
+  EXPECT_EQ(stop.reason, "self-contact");
+  EXPECT_EQ(stop.reason, kStopReasonSelfContact);
+  EXPECT_DOUBLE_EQ(stop.time_s, 6.41);
+  EXPECT_EQ(stop.body1, "RARM_LINK5");
+  EXPECT_EQ(stop.body2, "LARM_LINK5");
+  EXPECT_EQ(stop.geom1, "RARM_palm");
+  EXPECT_EQ(stop.geom2, "LARM_palm");
+  EXPECT_TRUE(stop.joint.empty());
+  EXPECT_EQ(stop.error_rad, 0.0);
+  EXPECT_EQ(stop.threshold_rad, 0.0);
+}
+
+TEST_F(CheckStopTest, ATrackingStopNamesNoBodies) {
+  Eigen::VectorXd actual = commanded_;
+  actual[0] += 2 * kThreshold;
+  const auto stop = CheckStop(1.0, names_, commanded_, actual, threshold_, monitored_);
+  ASSERT_TRUE(stop.has_value());
+  EXPECT_EQ(stop->reason, kStopReasonTrackingError);
+  EXPECT_TRUE(stop->body1.empty());
+  EXPECT_TRUE(stop->body2.empty());
+}
+
 }  // namespace
 }  // namespace odori
