@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace odori {
 namespace {
@@ -149,6 +150,109 @@ bool Degenerate(const Simplex& s) {
   return std::abs(e1.cross(e2).dot(e3)) <= 1e-9 * scale;
 }
 
+// Support point of the whole shape (core plus radius) in unit direction n.
+Vector3d SupportFull(const ConvexShape& s, const Vector3d& n) { return Support(s, n) + Radius(s) * n; }
+
+// Separation of A and B along unit n (from A to B): min over B of n.b minus
+// max over A of n.a; the witnesses are the two support points.
+double Separation(const ConvexShape& a, const ConvexShape& b, const Vector3d& n, Vector3d* qa, Vector3d* qb) {
+  *qa = SupportFull(a, n);
+  *qb = SupportFull(b, -n);
+  return n.dot(*qb - *qa);
+}
+
+// Directions a separating axis of two overlapping primitives can take: face
+// normals, cross products of edge (and axis) directions, the centres' line,
+// the radial directions of round sides and the hint (GJK's last direction).
+struct Axis {
+  Vector3d n;
+  int owner;  // 0: a face of a, 1: of b, 2: neither
+};
+std::vector<Axis> CandidateAxes(const ConvexShape& a, const ConvexShape& b, const Vector3d& hint) {
+  std::vector<Vector3d> faces_a, faces_b, edges_a, edges_b;
+  auto add = [](const ConvexShape& s, const ConvexShape& other, std::vector<Vector3d>* faces, std::vector<Vector3d>* edges) {
+    const Vector3d axis = s.rotation.col(2);
+    switch (s.type) {
+      case ConvexType::kBox:
+        for (int k = 0; k < 3; ++k) {
+          faces->push_back(s.rotation.col(k));
+          edges->push_back(s.rotation.col(k));
+        }
+        break;
+      case ConvexType::kCylinder:
+      case ConvexType::kCapsule: {
+        if (s.type == ConvexType::kCylinder) faces->push_back(axis);
+        edges->push_back(axis);
+        Vector3d radial = other.center - s.center;
+        radial -= radial.dot(axis) * axis;
+        if (radial.norm() > 1e-9) faces->push_back(radial.normalized());
+        break;
+      }
+      case ConvexType::kSphere: break;
+    }
+  };
+  add(a, b, &faces_a, &edges_a);
+  add(b, a, &faces_b, &edges_b);
+  std::vector<Axis> axes;
+  for (const Vector3d& f : faces_a) axes.push_back({f, 0});
+  for (const Vector3d& f : faces_b) axes.push_back({f, 1});
+  for (const Vector3d& ea : edges_a)
+    for (const Vector3d& eb : edges_b) {
+      const Vector3d c = ea.cross(eb);
+      if (c.norm() > 1e-6) axes.push_back({c.normalized(), 2});
+    }
+  const Vector3d between = b.center - a.center;
+  if (between.norm() > 1e-9) axes.push_back({between.normalized(), 2});
+  if (hint.norm() > 1e-9) axes.push_back({hint.normalized(), 2});
+  return axes;
+}
+
+// Signed distance of overlapping shapes: the largest separation over the
+// candidate axes (SAT; exact for two boxes), polished by a pattern search on
+// the sphere of directions for round sides. Negative: the penetration depth.
+void Penetration(const ConvexShape& a, const ConvexShape& b, const Vector3d& hint, ConvexDistanceResult* out) {
+  double best = -std::numeric_limits<double>::infinity();
+  Vector3d n_best = Vector3d::UnitX(), qa, qb;
+  int owner = 2;
+  for (const Axis& axis : CandidateAxes(a, b, hint))
+    for (double sign : {1.0, -1.0}) {
+      const double sep = Separation(a, b, sign * axis.n, &qa, &qb);
+      if (sep > best) {
+        best = sep;
+        n_best = sign * axis.n;
+        owner = axis.owner;
+      }
+    }
+  // pattern search: tilt the axis about two perpendiculars, halving the step
+  const bool round = a.type != ConvexType::kBox || b.type != ConvexType::kBox;
+  for (double step = round ? 0.1 : 0.0; step > 1e-6; step *= 0.5) {
+    bool improved = true;
+    while (improved) {
+      improved = false;
+      const Vector3d t1 = n_best.unitOrthogonal(), t2 = n_best.cross(t1);
+      const Vector3d tilts[4] = {t1, -t1, t2, -t2};
+      for (const Vector3d& t : tilts) {
+        const Vector3d n = (n_best + step * t).normalized();
+        const double sep = Separation(a, b, n, &qa, &qb);
+        if (sep > best + 1e-15) {
+          best = sep;
+          n_best = n;
+          owner = 2;
+          improved = true;
+        }
+      }
+    }
+  }
+  out->distance = Separation(a, b, n_best, &out->point1, &out->point2);
+  out->normal = n_best;
+  // The depth's first-order change: the axis turns with the body whose face
+  // it is, so both bodies' velocities are taken at the other body's support
+  // point (then n x (p2 - p1) terms cancel); between two edges or on a
+  // round side, at the midpoint.
+  const Vector3d at = owner == 0 ? out->point2 : owner == 1 ? out->point1 : 0.5 * (out->point1 + out->point2);
+  out->jacobian_point1 = out->jacobian_point2 = at;
+}
+
 }  // namespace
 
 ConvexDistanceResult ConvexDistance(const ConvexShape& shape_a, const ConvexShape& shape_b) {
@@ -161,7 +265,10 @@ ConvexDistanceResult ConvexDistance(const ConvexShape& shape_a, const ConvexShap
   s.v[0].w = s.v[0].a - s.v[0].b;
   s.n = 1;
   Vector3d v = s.v[0].w, a = s.v[0].a, b = s.v[0].b;
-  if (v.squaredNorm() < kOverlap) return out;
+  if (v.squaredNorm() < kOverlap) {
+    Penetration(shape_a, shape_b, Vector3d::Zero(), &out);
+    return out;
+  }
   for (out.iterations = 1; out.iterations < kMaxIterations; ++out.iterations) {
     Vertex p;
     p.a = Support(shape_a, -v);
@@ -179,7 +286,10 @@ ConvexDistanceResult ConvexDistance(const ConvexShape& shape_a, const ConvexShap
       s = held;
       break;
     }
-    if (!ClosestOnSimplex(&s, &v, &a, &b) || v.squaredNorm() < kOverlap) return out;  // cores overlap
+    if (!ClosestOnSimplex(&s, &v, &a, &b) || v.squaredNorm() < kOverlap) {  // cores overlap
+      Penetration(shape_a, shape_b, -held_v, &out);
+      return out;
+    }
     if (v.squaredNorm() >= vv) {  // no progress (rounding on curved supports): keep the last point
       v = held_v;
       a = held_a;
@@ -194,6 +304,9 @@ ConvexDistanceResult ConvexDistance(const ConvexShape& shape_a, const ConvexShap
   out.distance = core - Radius(shape_a) - Radius(shape_b);
   out.point1 = a + Radius(shape_a) * normal;
   out.point2 = b - Radius(shape_b) * normal;
+  out.normal = normal;
+  out.jacobian_point1 = out.point1;
+  out.jacobian_point2 = out.point2;
   return out;
 }
 

@@ -12,8 +12,6 @@
 namespace odori {
 namespace {
 
-constexpr int kContactCapacity = 8192;  // box-box pairs return up to 8 contacts each
-
 std::string GeomLabel(const mjModel* m, int g) {
   const char* name = mj_id2name(m, mjOBJ_GEOM, g);
   if (name && *name) return name;
@@ -127,12 +125,6 @@ SelfCollision::SelfCollision(const RobotModel& robot, std::shared_ptr<const mjMo
   if (!model_) {
     mjModel* copy = mj_copyModel(nullptr, robot.model());
     if (copy == nullptr) throw ModelError(robot.path() + ": mj_copyModel failed");
-    copy->opt.disableflags &= ~mjDSBL_CONTACT;
-    copy->nconmax = std::max(copy->nconmax, kContactCapacity);
-    for (int g = 0; g < copy->ngeom; ++g) {
-      copy->geom_margin[g] = query_radius_m;
-      copy->geom_gap[g] = 0.0;
-    }
     model_ = std::shared_ptr<const mjModel>(copy, [](const mjModel* m) { mj_deleteModel(const_cast<mjModel*>(m)); });
     pairs_ = DeriveSelfCollisionPairs(copy);
     const auto& joints = robot.joints();
@@ -149,12 +141,6 @@ SelfCollision::SelfCollision(const RobotModel& robot, std::shared_ptr<const mjMo
   }
   data_ = mj_makeData(model_.get());
   if (data_ == nullptr) throw ModelError(robot.path() + ": mj_makeData failed");
-  const int ng = model_->ngeom;
-  pair_of_geoms_.assign(static_cast<size_t>(ng) * ng, -1);
-  for (size_t p = 0; p < pairs_.size(); ++p) {
-    pair_of_geoms_[pairs_[p].geom1 * ng + pairs_[p].geom2] = static_cast<int>(p);
-    pair_of_geoms_[pairs_[p].geom2 * ng + pairs_[p].geom1] = static_cast<int>(p);
-  }
 }
 
 SelfCollision::~SelfCollision() { mj_deleteData(data_); }
@@ -179,11 +165,9 @@ void SelfCollision::Pose(const Eigen::VectorXd& q) {
 std::vector<PairDistance> SelfCollision::Near(const Eigen::VectorXd& q, bool gradients) {
   Pose(q);
   const mjModel* m = model_.get();
-  const int ng = m->ngeom;
   std::vector<PairDistance> out;
   std::vector<mjtNum> jac1(3 * m->nv), jac2(3 * m->nv);
   const auto& joints = robot_.joints();
-  bool collided = false;  // mj_collision run for this pose
   for (size_t p = 0; p < pairs_.size(); ++p) {
     const int g1 = pairs_[p].geom1, g2 = pairs_[p].geom2;
     // bounding spheres first: most pairs are far apart
@@ -191,45 +175,15 @@ std::vector<PairDistance> SelfCollision::Near(const Eigen::VectorXd& q, bool gra
     mju_sub3(between, data_->geom_xpos + 3 * g1, data_->geom_xpos + 3 * g2);
     if (mju_norm3(between) - m->geom_rbound[g1] - m->geom_rbound[g2] >= query_radius_m_) continue;
     const ConvexDistanceResult exact = ConvexDistance(Shape(m, data_, g1), Shape(m, data_, g2));
+    if (exact.distance >= query_radius_m_) continue;
     PairDistance pd;
     pd.pair = static_cast<int>(p);
+    pd.distance_m = exact.distance;
     mjtNum n[3], p1[3], p2[3];
-    if (exact.separated) {
-      if (exact.distance >= query_radius_m_) continue;
-      pd.distance_m = exact.distance;
-      Eigen::Vector3d normal = exact.point2 - exact.point1;
-      const double len = normal.norm();
-      // touching surfaces have no direction between them: take the centres'
-      if (len < 1e-12) normal = Eigen::Vector3d(-between[0], -between[1], -between[2]);
-      normal.normalize();
-      if (exact.distance < 0.0) normal = -normal;  // round shapes overlapping: p2 - p1 points back
-      for (int k = 0; k < 3; ++k) {
-        n[k] = normal[k];
-        p1[k] = exact.point1[k];
-        p2[k] = exact.point2[k];
-      }
-    } else {
-      // the cores overlap (deep penetration): MuJoCo's own depth, < 0
-      if (!collided) {
-        mj_collision(m, data_);
-        collided = true;
-      }
-      int closest = -1;
-      for (int c = 0; c < data_->ncon; ++c) {
-        const mjContact& con = data_->contact[c];
-        if (pair_of_geoms_[con.geom1 * ng + con.geom2] != static_cast<int>(p)) continue;
-        if (closest < 0 || con.dist < data_->contact[closest].dist) closest = c;
-      }
-      const double sign = closest >= 0 && data_->contact[closest].geom1 != g1 ? -1.0 : 1.0;
-      const mjContact* con = closest >= 0 ? &data_->contact[closest] : nullptr;
-      pd.distance_m = con ? std::min(con->dist, 0.0) : 0.0;
-      for (int k = 0; k < 3; ++k) {
-        n[k] = con ? sign * con->frame[k] : -between[k];
-        const mjtNum pos = con ? con->pos[k] : 0.5 * (data_->geom_xpos[3 * g1 + k] + data_->geom_xpos[3 * g2 + k]);
-        p1[k] = pos - 0.5 * pd.distance_m * n[k];
-        p2[k] = pos + 0.5 * pd.distance_m * n[k];
-      }
-      mju_normalize3(n);
+    for (int k = 0; k < 3; ++k) {
+      n[k] = exact.normal[k];
+      p1[k] = exact.jacobian_point1[k];
+      p2[k] = exact.jacobian_point2[k];
     }
     if (gradients) {
       // d distance = n . (v2 - v1) at the witness points

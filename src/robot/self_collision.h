@@ -11,11 +11,10 @@
 // Distances are exact where the shapes are apart: GJK on the primitives
 // (robot/convex_distance.h), so d >= 0 agrees with the geometry and d < 0
 // with MuJoCo's own contact test at margin 0 (what the replay collides;
-// tested). Where the shapes' cores overlap, d is MuJoCo's own (mj_collision
-// with the geom margins at the query radius): negative, but a depth of its
-// own kind (box-box halves it). The gradient of a pair's distance is
+// tested). Where the shapes' cores overlap, d is minus the penetration depth
+// by separating axes. The gradient of a pair's distance is
 // n^T (J(p2) - J(p1)), J = mj_jac at the witness points p1 on geom1 and p2 on
-// geom2, n the unit normal from p1 to p2 (the first-order change of the
+// geom2, n the unit normal from geom1 to geom2 (the first-order change of the
 // distance between two rigid convex shapes).
 #pragma once
 
@@ -91,12 +90,11 @@ class SelfCollision {
   void Pose(const Eigen::VectorXd& q);
 
   const RobotModel& robot_;
-  std::shared_ptr<const mjModel> model_;  // margins = query radius, shared by clones
+  std::shared_ptr<const mjModel> model_;  // kinematics copy, shared by clones
   std::vector<CollisionPair> pairs_;
   Eigen::MatrixXd levers_;
   double query_radius_m_;
   mjData* data_;
-  std::vector<int> pair_of_geoms_;  // ngeom x ngeom -> pair index or -1
 };
 
 }  // namespace odori
