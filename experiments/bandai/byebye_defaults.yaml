@@ -5,14 +5,14 @@ name: bandai_byebye_defaults
 description: >-
   Two-hand waving (bandai1_byebye_happy_001, 7.3 s) with every default limit and two refinement
   levels: a short clip whose fast waves the velocity and torque limits must slow down. Expected
-  fail, measured on the full clip (odori run --no-render): every limit is certified and the RMS
-  error falls from 0.156 rad (level 0) to 0.144 (level 1) and 0.133 (level 2), but at t = 1.25 s
-  the left wrist yaw (LARM_JOINT4) trips the 2%-of-range stop (0.0647 rad > 0.0642 rad) with no
-  contact: its position servo saturates at the 13.9 N m effort limit while the fit's inverse
-  dynamics torque stays at most 0.62 of it. A PD servo without torque feedforward needs more than
-  the inverse dynamics torque to follow the level-2 spline's accelerations on this light link;
-  an acceleration limit (off by default) is the knob for it.
-expect: fail
+  pass, measured on the full clip (odori run --no-render, the whole clip is also CI's --quick):
+  every limit is certified, the RMS error falls from 0.156 rad (level 0) to 0.144 (level 1) and
+  0.135 (level 2), and the replay completes with no contact, every joint at most 0.38 of its stop
+  threshold (RARM_JOINT0). Before the fit counted the servo's D gain as the rotor inertia kd h
+  it is in the 1 ms replay (robot/mujoco_inverse_dynamics.h), the left wrist yaw's servo
+  saturated at t = 1.25 s and tripped the stop with the inverse dynamics torque at 0.62 of its
+  effort.
+expect: pass
 motion:
   source: ../../../shared/mocap/bandai1_byebye_happy_001.bvh
   duration_s: null

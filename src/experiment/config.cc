@@ -412,6 +412,11 @@ const std::vector<Field>& Fields() {
                                          [](auto& c) -> auto& { return c.fit.limits.torque_samples; },
                                          {{"all", TorqueSamples::kAll}, {"knots", TorqueSamples::kKnots}},
                                          "all = every 200 Hz sample; knots = span starts only, as the thesis did"));
+    v.push_back(OptionalDoubleField("fit.limits.collision.margin_m",
+                                    [](auto& c) -> auto& { return c.fit.limits.collision_margin_m; },
+                                    NonNegative(kMaxCollisionMargin),
+                                    "every geom pair MuJoCo can collide (contype/conaffinity, parent-child, <exclude>) keeps a "
+                                    "signed distance >= margin at every 200 Hz sample [m]; null = no collision limit"));
     v.push_back(DoubleField("fit.hand.weight", [](auto& c) -> auto& { return c.fit.hand.weight; }, NonNegative(),
                             "w of the hand term, thesis eq. (5.2)"));
     v.push_back(IntervalsField());
@@ -441,6 +446,8 @@ const std::vector<Field>& Fields() {
                                     Positive(), "absolute stop threshold [rad] (hrpsys: 0.2); overrides the fraction; null = off"));
     v.push_back(BoolField("replay.self_collision", [](auto& c) -> auto& { return c.replay.self_collision; },
                           "arms collide with torso, head and each other"));
+    v.push_back(BoolField("replay.self_contact_stops", [](auto& c) -> auto& { return c.replay.self_contact_stops; },
+                          "a contact between two links of the robot stops the replay (reason self-contact); false = only logged in replay.contacts"));
     v.push_back(BoolField("replay.velocity_feedforward", [](auto& c) -> auto& { return c.replay.velocity_feedforward; },
                           "the servo's D term acts on the velocity error (true) or on -q̇ alone (false)"));
     v.push_back(BoolField("render.enabled", [](auto& c) -> auto& { return c.render.enabled; },

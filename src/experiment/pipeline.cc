@@ -133,7 +133,9 @@ RunOutcome RunExperiment(const ExperimentConfig& config, const RunOptions& optio
 
   // fit: level 0 with every limit
   t = begin("fit");
-  MujocoInverseDynamics dynamics(robot);
+  // the torque the replay's servos must deliver: its D gain at the physics
+  // step counts as rotor inertia (robot/mujoco_inverse_dynamics.h)
+  MujocoInverseDynamics dynamics(robot, config.replay.physics_dt_s);
   const HandTargets* hands = config.fit.hand.intervals_s.empty() ? nullptr : &motion.hands;
   const FitOptions fit_options = WithServoTorqueCaps(config.fit, robot, config.replay);
   const FitResult base = FitTrajectory(motion.trajectory, hands, robot, dynamics, fit_options);

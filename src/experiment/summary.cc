@@ -6,6 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sim/stop_rule.h"
+
 namespace odori {
 namespace {
 
@@ -45,7 +47,9 @@ bool Verdict(const FitResult& fit, const ReplayResult& replay, std::vector<std::
   if (!replay.completed) {
     if (replay.stop) {
       const StopEvent& s = *replay.stop;
-      if (s.joint.empty())
+      if (s.reason == kStopReasonSelfContact)
+        why.push_back("self-contact: " + s.body1 + " with " + s.body2 + " at t=" + Fixed(s.time_s, 3) + " s");
+      else if (s.joint.empty())
         why.push_back("replay stopped at t=" + Fixed(s.time_s, 3) + " s: " + s.reason);
       else
         why.push_back("servo stop: " + s.joint + " " + s.reason + " " + Fixed(s.error_rad, 4) + " rad > threshold " +
@@ -116,18 +120,47 @@ std::string SummaryJson(const RunRecord& r) {
                             {"acceleration", Check(c.acceleration)},
                             {"torque", Check(c.torque)}};
   }
+  const CollisionCheck& cc = fit.certificate.collision;
+  const Json margin = cc.enabled ? Json(cc.margin_m) : Json(nullptr);
+  limits["collision"] = {{"min_distance_m", cc.min_distance_m},
+                         {"margin_m", margin},
+                         {"pair", cc.pair},
+                         {"time_s", cc.time_s},
+                         {"between_samples_bound_m", cc.between_samples_bound_m},
+                         {"met", cc.met}};
+  Json pairs = Json::array();
+  for (const PairCheck& p : cc.pairs)
+    pairs.push_back({{"pair", p.pair},
+                     {"body1", p.body1},
+                     {"body2", p.body2},
+                     {"min_distance_m", p.min_distance_m},
+                     {"time_s", p.time_s},
+                     {"between_samples_bound_m", p.between_samples_bound_m},
+                     {"met", p.met}});
   j["limits"] = limits;
   j["certificate"] = {{"all_met", fit.certificate.all_met},
                       {"tolerance", kLimitTolerance},
                       {"violations", fit.certificate.violations},
-                      {"joints", cert_joints}};
+                      {"joints", cert_joints},
+                      {"collision",
+                       {{"enabled", cc.enabled},
+                        {"margin_m", margin},
+                        {"tolerance_m", kCollisionTolerance},
+                        {"query_radius_m", kCertificateQueryRadius},
+                        {"min_distance_m", cc.min_distance_m},
+                        {"time_s", cc.time_s},
+                        {"pair", cc.pair},
+                        {"between_samples_bound_m", cc.between_samples_bound_m},
+                        {"met", cc.met},
+                        {"pairs", pairs}}}};
   j["limit_options"] = {{"angle_buffer_rad", Optional(config.fit.limits.angle_buffer_rad)},
                         {"velocity_scale", Optional(config.fit.limits.velocity_scale)},
                         {"velocity_mode", config.fit.limits.velocity_mode == VelocityMode::kExact ? "exact" : "thesis"},
                         {"acceleration_limit", Optional(config.fit.limits.acceleration_limit)},
                         {"torque_scale", Optional(config.fit.limits.torque_scale)},
                         {"torque_servo_error_fraction", Optional(config.fit.limits.servo_error_fraction)},
-                        {"torque_samples", config.fit.limits.torque_samples == TorqueSamples::kAll ? "all" : "knots"}};
+                        {"torque_samples", config.fit.limits.torque_samples == TorqueSamples::kAll ? "all" : "knots"},
+                        {"collision_margin_m", Optional(config.fit.limits.collision_margin_m)}};
 
   // refinement levels (their wall times are in timings_s.refine_levels)
   Json levels = Json::array();
@@ -162,7 +195,9 @@ std::string SummaryJson(const RunRecord& r) {
                   {"joint", replay.stop->joint},
                   {"error_rad", replay.stop->error_rad},
                   {"threshold_rad", replay.stop->threshold_rad},
-                  {"reason", replay.stop->reason}};
+                  {"reason", replay.stop->reason},
+                  {"body1", replay.stop->body1},
+                  {"body2", replay.stop->body2}};
   else
     rp["stop"] = nullptr;
   rp["simulated_s"] = replay.simulated_s;

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <map>
 #include <memory>
@@ -14,6 +15,8 @@
 #include <Eigen/Sparse>
 #include <ceres/ceres.h>
 
+#include "fit/collision_family.h"
+#include "fit/span_params.h"
 #include "fit/torque_jacobian.h"
 #include "spline/basis.h"
 #include "spline/sample_weights.h"
@@ -45,58 +48,16 @@ constexpr double kStopFraction = 0.5;
 constexpr double kStopFractionWarm = 0.05;
 constexpr double kStallRatio = 0.99;           // a round that kept this much of the violation made no progress
 constexpr double kStallMuFactor = 1e-4;        // penalty relaxation after a stall
-constexpr double kBoundTouch = 1e-12;  // |x - bound| counted as on the bound [rad]
+constexpr double kBoundTouch = 1e-12;
+// A round is undone when it leaves a pair deeper below the collision target
+// than the round before by more than this (in units of kCollisionScale:
+// 0.5 = 5 mm), and deeper than this below it.
+constexpr double kCollisionRevert = 0.5;  // |x - bound| counted as on the bound [rad]
 
 std::string Format(const char* fmt, double a) {
   char buf[64];
   std::snprintf(buf, sizeof(buf), fmt, a);
   return buf;
-}
-
-// The parameter blocks of one span over some joints: unknowns in layout
-// order, and for each joint and control point either its block or its
-// fixed value.
-struct SpanParams {
-  std::vector<int> joints;
-  std::vector<int> vars;
-  std::vector<std::array<int, 4>> slot;      // index into vars, -1 = fixed
-  std::vector<std::array<double, 4>> fixed;  // value where slot == -1
-};
-
-SpanParams MakeSpanParams(const ProblemLayout& layout, const std::vector<int>& joints, int span,
-                          bool only_with_vars) {
-  SpanParams sp;
-  for (int j : joints) {
-    std::array<int, 4> s{};
-    std::array<double, 4> f{};
-    bool any = false;
-    for (int c = 0; c < 4; ++c) {
-      const int v = layout.var(span + c, j);
-      f[c] = layout.start.control_points()(span + c, j);
-      s[c] = -1;
-      if (v < 0) continue;
-      any = true;
-      auto it = std::find(sp.vars.begin(), sp.vars.end(), v);
-      if (it == sp.vars.end()) {
-        sp.vars.push_back(v);
-        s[c] = static_cast<int>(sp.vars.size()) - 1;
-      } else {
-        s[c] = static_cast<int>(it - sp.vars.begin());
-      }
-    }
-    if (only_with_vars && !any) continue;
-    sp.joints.push_back(j);
-    sp.slot.push_back(s);
-    sp.fixed.push_back(f);
-  }
-  return sp;
-}
-
-// Control points of joint jj of a SpanParams from Ceres parameter blocks.
-std::array<double, 4> PointsFrom(const SpanParams& sp, int jj, double const* const* parameters) {
-  std::array<double, 4> p{};
-  for (int c = 0; c < 4; ++c) p[c] = sp.slot[jj][c] >= 0 ? parameters[sp.slot[jj][c]][0] : sp.fixed[jj][c];
-  return p;
 }
 
 // Thesis eq. (5.1) on one span of one joint, compressed: the span's samples
@@ -407,26 +368,6 @@ class BoundCost : public ceres::SizedCostFunction<2, 1> {
   const double* mu_;
 };
 
-// Runs f(thread, i) for i in [0, n) on `threads` threads, contiguous chunks
-// (deterministic: every i writes only its own outputs).
-template <typename F>
-void ParallelFor(int n, int threads, const F& f) {
-  threads = std::max(1, std::min(threads, n));
-  if (threads == 1) {
-    for (int i = 0; i < n; ++i) f(0, i);
-    return;
-  }
-  std::vector<std::thread> pool;
-  for (int t = 0; t < threads; ++t) {
-    const int begin = static_cast<int>(static_cast<long long>(n) * t / threads);
-    const int end = static_cast<int>(static_cast<long long>(n) * (t + 1) / threads);
-    pool.emplace_back([&f, t, begin, end] {
-      for (int i = begin; i < end; ++i) f(t, i);
-    });
-  }
-  for (std::thread& th : pool) th.join();
-}
-
 // The whole problem: data, constraints, multipliers and the callback state.
 class AlmProblem : public ceres::EvaluationCallback {
  public:
@@ -456,6 +397,9 @@ class AlmProblem : public ceres::EvaluationCallback {
     if (in_.enforce_limits) {
       BuildSpanConstraints();
       BuildTorque();
+      if (opt.limits.collision_margin_m)
+        collision_ = std::make_unique<CollisionFamily>(layout_, robot_index_, robot, *opt.limits.collision_margin_m,
+                                                       in_.reference->rate_hz, opt.limit_margin, threads, &mu_);
     }
     BuildHands();
   }
@@ -796,6 +740,7 @@ class AlmProblem : public ceres::EvaluationCallback {
         if (evaluate_jacobians && AnyTorqueRowActive(d)) TorqueJacobian(*dynamics_[t], d, q, qd, qdd);
       });
     }
+    if (collision_ && new_evaluation_point) collision_->Prepare(*x_);
     if (new_evaluation_point || evaluate_jacobians) {
       ParallelFor(static_cast<int>(hand_data_.size()), num_threads(), [&](int, int i) {
         HandSampleData& d = *hand_data_[i];
@@ -886,6 +831,10 @@ class AlmProblem : public ceres::EvaluationCallback {
         }
       }
     }
+    if (collision_) {
+      if (worst) collision_worst_.clear();
+      max_g = std::max(max_g, collision_->Measure(update, &complementarity_, worst ? &collision_worst_ : nullptr));
+    }
     return max_g;
   }
 
@@ -947,6 +896,8 @@ class AlmProblem : public ceres::EvaluationCallback {
     for (size_t i = 0; i < bound_costs_.size(); ++i) add(bound_costs_[i].get(), {bound_vars_[i]});
     for (size_t i = 0; i < limit_costs_.size(); ++i) add(limit_costs_[i].get(), limit_vars_[i]);
     for (const auto& cost : torque_costs_) add(cost.get(), cost->vars());
+    if (collision_)
+      for (size_t i = 0; i < collision_->costs().size(); ++i) add(collision_->costs()[i].get(), collision_->cost_vars()[i]);
     for (size_t i = 0; i < hand_costs_.size(); ++i) add(hand_costs_[i].get(), hand_data_[i]->params.vars);
 
     ceres::Solver::Options so;
@@ -979,21 +930,27 @@ class AlmProblem : public ceres::EvaluationCallback {
     AlmOutput out;
     // start inside the bounds
     for (int v = 0; v < layout_.num_vars; ++v) x[v] = std::clamp(x[v], lower_[v], upper_[v]);
-    const bool has_limits = !bound_vars_.empty() || !constraints_.empty() || !torque_rows_.empty();
+    const bool has_limits = !bound_vars_.empty() || !constraints_.empty() || !torque_rows_.empty() || collision_;
 
     mu_ = kMuStart;
     std::string message;
     if (!torque_rows_.empty()) last_tau_ = AllTorques(x);
+    if (collision_) collision_->MeasureAll(x);
     double previous = std::numeric_limits<double>::infinity();
     std::map<std::pair<int, int>, Worst> worst;
     const int max_outer = std::max(1, in_.options->max_outer_iterations);
+    double collision_violation = collision_ ? collision_->MaxViolation() : 0.0;
     for (int outer = 1; outer <= max_outer; ++outer) {
+      const std::vector<double> x_before = x;
       // from a cold start, round 1 without torque when kinematic limits
       // exist: they decide most of it (the start's torque comes from
       // velocities they remove), and a torque block costs a dozen inverse
       // dynamics per evaluation
       Screen(/*none=*/outer == 1 && !in_.warm_start && !constraints_.empty());
       LinearizeTorque(&x);
+      // self-collision from the first round: the raw motion often starts in
+      // penetration, and only this family pushes the arms out
+      if (collision_) collision_->Screen(x);
       out.inner_iterations += SolveInner(&x, &message);
       out.outer_iterations = outer;
       // samples that broke their torque target outside the problem join every later one
@@ -1001,13 +958,36 @@ class AlmProblem : public ceres::EvaluationCallback {
         last_tau_ = AllTorques(x);
         ForceUnscreened();
       }
+      if (collision_) {
+        collision_->MeasureAll(x);
+        // a round that pushed links deep into each other, where no row was
+        // screened in (the salsa: a relaxed penalty put a palm 18 cm into
+        // the waist in one round), is undone under a stronger penalty
+        const double violation = collision_->MaxViolation();
+        if (violation > std::max(collision_violation + kCollisionRevert, kCollisionRevert)) {
+          x = x_before;
+          collision_->MeasureAll(x);
+          if (!torque_rows_.empty()) last_tau_ = AllTorques(x);
+          mu_ = std::min(kMuMax, mu_ * kMuGrowth);
+          stalled_ = 0;
+          continue;
+        }
+        collision_violation = violation;
+      }
       worst.clear();
       const double max_g = has_limits ? Measure(x, true, &worst) : -1.0;
+      if (trace_) {
+        double closest = std::numeric_limits<double>::infinity();
+        for (const auto& [pair, w] : collision_worst_) closest = std::min(closest, w.distance_m);
+        std::fprintf(stderr, "alm round %d: mu %.3g max_g %.4g compl %.3g worst %zu collision rows %zu below margin %zu (min %.4g m) kkt %.3g\n",
+                     outer, mu_, max_g, complementarity_, worst.size(), collision_ ? collision_->costs().size() : 0,
+                     collision_worst_.size(), closest, last_kkt_);
+      }
       // done: every enforced peak within its limit, the targets (inside by the
       // margin) met to kStopFraction of the margin, and the multipliers
       // complementary (first-order optimal)
       const double close = (in_.warm_start ? kStopFractionWarm : kStopFraction) * in_.options->limit_margin;
-      if (worst.empty() && max_g <= close && complementarity_ <= kStopComplementarity) {
+      if (worst.empty() && collision_worst_.empty() && max_g <= close && complementarity_ <= kStopComplementarity) {
         out.converged = true;
         break;
       }
@@ -1044,6 +1024,11 @@ class AlmProblem : public ceres::EvaluationCallback {
                             Format("%.9g", w.ratio) + "x) after " + std::to_string(out.outer_iterations) +
                             " augmented Lagrangian rounds");
     }
+    for (const auto& [pair, w] : collision_worst_)
+      infeasible_.push_back("infeasible: self-collision " + collision_->PairName(pair) + " at t=" +
+                            Format("%.3f", w.time_s) + " s: distance " + Format("%.6g", w.distance_m) +
+                            " m below the margin " + Format("%.6g", collision_->margin_m()) + " m after " +
+                            std::to_string(out.outer_iterations) + " augmented Lagrangian rounds");
     out.infeasible = infeasible_;
     if (!out.infeasible.empty()) out.converged = false;
     out.x = std::move(x);
@@ -1080,6 +1065,9 @@ class AlmProblem : public ceres::EvaluationCallback {
   std::vector<bool> forced_;
   Eigen::MatrixXd last_tau_;
 
+  std::unique_ptr<CollisionFamily> collision_;  // null: no collision limit
+  std::map<int, CollisionFamily::Worst> collision_worst_;
+
   std::vector<std::unique_ptr<HandSampleData>> hand_data_;
   std::vector<std::unique_ptr<HandCost>> hand_costs_;
 
@@ -1089,6 +1077,7 @@ class AlmProblem : public ceres::EvaluationCallback {
   int stalled_ = 0;
   std::vector<double>* x_ = nullptr;
   double last_kkt_ = 0.0;
+  bool trace_ = std::getenv("ODORI_ALM_TRACE") != nullptr;  // one line per round on stderr (development)
 };
 
 }  // namespace

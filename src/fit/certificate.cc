@@ -1,10 +1,12 @@
 #include "fit/certificate.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <stdexcept>
 
+#include "robot/self_collision.h"
 #include "spline/sample_weights.h"
 #include "spline/spline_extrema.h"
 
@@ -20,6 +22,85 @@ void Finish(const std::string& joint, const char* what, LimitCheck* check, Certi
   std::snprintf(buf, sizeof(buf), "%s %s %.9gx limit at t=%.3f s", joint.c_str(), what, check->ratio,
                 check->time_s);
   cert->violations.push_back(buf);
+}
+
+constexpr double kFinestBisection = 1e-4;  // [s]: the between-samples bound stops refining here
+
+// A lower bound on pair p's distance over [a, b], given d at both ends and L
+// bounding |dd/dt| on it: d >= (d_a + d_b - L (b - a)) / 2 (Lipschitz). Where
+// that cannot exclude a contact (< 0), the interval is bisected, the spline
+// evaluated at the midpoint, down to kFinestBisection.
+double BetweenBound(const CubicSpline& spline, const std::vector<int>& robot_index, SelfCollision& collision,
+                    int p, double lipschitz, double a, double b, double da, double db, Eigen::VectorXd& q) {
+  const double bound = 0.5 * (da + db - lipschitz * (b - a));
+  if (bound >= 0.0 || b - a <= kFinestBisection) return bound;
+  const double m = 0.5 * (a + b);
+  for (int j = 0; j < spline.num_joints(); ++j) q[robot_index[j]] = spline.Value(j, m);
+  const double dm = collision.Distances(q)[p];
+  return std::min(BetweenBound(spline, robot_index, collision, p, lipschitz, a, m, da, dm, q),
+                  BetweenBound(spline, robot_index, collision, p, lipschitz, m, b, dm, db, q));
+}
+
+// The self-collision check of `cert` at the samples q (rows, robot order).
+void CertifyCollision(const CubicSpline& spline, const RobotModel& robot, const std::vector<int>& robot_index,
+                      const std::vector<SampleWeight>& weights, const Eigen::MatrixXd& robot_q,
+                      const LimitOptions& limits, double rate_hz, Certificate* cert) {
+  CollisionCheck& cc = cert->collision;
+  cc.enabled = limits.collision_margin_m.has_value();
+  cc.margin_m = limits.collision_margin_m.value_or(0.0);
+  SelfCollision collision(robot, kCertificateQueryRadius);
+  const int np = static_cast<int>(collision.pairs().size());
+  const int ns = static_cast<int>(robot_q.rows());
+  Eigen::MatrixXd d(ns, np);
+  for (int n = 0; n < ns; ++n) d.row(n) = collision.Distances(robot_q.row(n).transpose()).transpose();
+  // per span, sum_j lever_j max|q̇_j| for every pair (the Lipschitz constant of d)
+  Eigen::MatrixXd speed = Eigen::MatrixXd::Zero(spline.num_spans(), robot.num_joints());
+  for (int k = 0; k < spline.num_spans(); ++k)
+    for (int j = 0; j < spline.num_joints(); ++j) speed(k, robot_index[j]) = SpanVelocityPeak(spline, j, k).magnitude;
+  const Eigen::MatrixXd lipschitz = speed * collision.levers().transpose();  // spans x pairs
+  const double h = 1.0 / rate_hz;
+  cc.min_distance_m = kCertificateQueryRadius;
+  cc.between_samples_bound_m = kCertificateQueryRadius;
+  for (int p = 0; p < np; ++p) {
+    Eigen::Index n_min = 0;
+    const double min_d = ns > 0 ? d.col(p).minCoeff(&n_min) : kCertificateQueryRadius;
+    if (min_d >= kCertificateQueryRadius) continue;
+    const CollisionPair& pair = collision.pairs()[p];
+    PairCheck pc;
+    pc.pair = pair.name();
+    pc.body1 = pair.body1_name;
+    pc.body2 = pair.body2_name;
+    pc.min_distance_m = min_d;
+    pc.time_s = spline.t0_s() + n_min * h;
+    pc.between_samples_bound_m = min_d;
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(robot.num_joints());
+    for (int n = 0; n + 1 < ns; ++n) {
+      const double l = std::max(lipschitz(weights[n].span, p), lipschitz(weights[n + 1].span, p));
+      const double t = spline.t0_s() + n * h;
+      pc.between_samples_bound_m = std::min(
+          pc.between_samples_bound_m, BetweenBound(spline, robot_index, collision, p, l, t, t + h, d(n, p), d(n + 1, p), q));
+    }
+    pc.met = !cc.enabled || (min_d >= cc.margin_m - kCollisionTolerance && pc.between_samples_bound_m >= 0.0);
+    if (min_d < cc.min_distance_m) {
+      cc.min_distance_m = min_d;
+      cc.time_s = pc.time_s;
+      cc.pair = pc.pair;
+    }
+    cc.between_samples_bound_m = std::min(cc.between_samples_bound_m, pc.between_samples_bound_m);
+    if (!pc.met) {
+      cc.met = false;
+      cert->all_met = false;
+      char buf[200];
+      if (min_d < cc.margin_m - kCollisionTolerance)
+        std::snprintf(buf, sizeof(buf), "self-collision %s distance %.6g m below the margin %.6g m at t=%.3f s",
+                      pc.pair.c_str(), min_d, cc.margin_m, pc.time_s);
+      else
+        std::snprintf(buf, sizeof(buf), "self-collision %s: contact between samples not excluded (bound %.6g m)",
+                      pc.pair.c_str(), pc.between_samples_bound_m);
+      cert->violations.push_back(buf);
+    }
+    cc.pairs.push_back(std::move(pc));
+  }
 }
 
 }  // namespace
@@ -78,12 +159,14 @@ Certificate CertifySpline(const CubicSpline& spline, const RobotModel& robot, In
   const Eigen::MatrixXd qdd = EvaluateSamples(spline, weights, Derivative::kAcceleration);
   const int nr = robot.num_joints();
   Eigen::VectorXd rq = Eigen::VectorXd::Zero(nr), rqd = rq, rqdd = rq;
+  Eigen::MatrixXd robot_q = Eigen::MatrixXd::Zero(num_samples, nr);
   for (int n = 0; n < num_samples; ++n) {
     for (int j = 0; j < nj; ++j) {
       rq[robot_index[j]] = q(n, j);
       rqd[robot_index[j]] = qd(n, j);
       rqdd[robot_index[j]] = qdd(n, j);
     }
+    robot_q.row(n) = rq.transpose();
     const Eigen::VectorXd tau = dynamics.Compute(rq, rqd, rqdd);
     for (int j = 0; j < nj; ++j) {
       const double a = std::abs(tau[robot_index[j]]);
@@ -94,6 +177,7 @@ Certificate CertifySpline(const CubicSpline& spline, const RobotModel& robot, In
     }
   }
   for (int j = 0; j < nj; ++j) Finish(cert.joints[j].joint, "torque", &cert.joints[j].torque, &cert);
+  CertifyCollision(spline, robot, robot_index, weights, robot_q, limits, rate_hz, &cert);
   return cert;
 }
 

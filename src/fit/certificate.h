@@ -14,6 +14,7 @@
 namespace odori {
 
 inline constexpr double kLimitTolerance = 1e-9;
+inline constexpr double kCollisionTolerance = 1e-6;  // [m]: met when min distance >= margin - this
 
 struct LimitCheck {
   bool enabled = false;
@@ -35,8 +36,39 @@ struct JointCertificate {
   LimitCheck torque;              // |τ| at every 200 Hz sample
 };
 
+// One geom pair of the self-collision limit (robot/self_collision.h).
+struct PairCheck {
+  std::string pair;          // "RARM_palm|LARM_palm"
+  std::string body1, body2;  // their bodies
+  double min_distance_m = 0.0;  // min signed distance over the 200 Hz samples [m]
+  double time_s = 0.0;          // where it is
+  // A lower bound on the distance at every time of the spline, not only the
+  // samples: d is Lipschitz in t with L = sum_j lever_j max|q̇_j| (the joint
+  // speeds' exact peaks on the spans, SelfCollision::levers() the bound on
+  // |dd/dq_j|), so on [a, b] d >= (d_a + d_b - L (b - a)) / 2. Each 200 Hz
+  // interval where that is < 0 is bisected (the spline evaluated at the
+  // midpoint) down to 0.1 ms. >= 0 proves no contact at any t.
+  double between_samples_bound_m = 0.0;
+  // min_distance_m >= margin - kCollisionTolerance and between_samples_bound_m >= 0
+  bool met = true;
+};
+
+struct CollisionCheck {
+  bool enabled = false;   // fit.limits.collision.margin_m set
+  double margin_m = 0.0;  // the margin imposed (0 when off)
+  double min_distance_m = 0.0;  // over every pair and sample; the query radius when none came that close
+  double time_s = 0.0;
+  std::string pair;             // the closest pair, "" when none came within the query radius
+  double between_samples_bound_m = 0.0;  // min over pairs
+  std::vector<PairCheck> pairs;  // pairs that came within kCertificateQueryRadius, in model pair order
+  bool met = true;
+};
+
+inline constexpr double kCertificateQueryRadius = 0.10;  // pairs farther apart are not listed [m]
+
 struct Certificate {
   std::vector<JointCertificate> joints;  // every joint of the spline
+  CollisionCheck collision;
   bool all_met = true;
   // one line per broken limit: "RARM_JOINT0 velocity 1.23x limit at t=3.405 s"
   std::vector<std::string> violations;
@@ -50,7 +82,10 @@ struct Certificate {
 // missing from the spline held at 0. A disabled limit (nullopt) still reports
 // its peak and ratio against the unscaled model limit (acceleration: ratio
 // 0, there is no model limit), with enabled = false
-// and met = true. Joints of the spline missing from the model are an error
+// and met = true. Self-collision: every pair MuJoCo can collide, at every
+// sample, robot joints missing from the spline held at 0; a disabled limit
+// still reports the distances (enabled = false, met = true).
+// Joints of the spline missing from the model are an error
 // (std::invalid_argument naming the joint).
 Certificate CertifySpline(const CubicSpline& spline, const RobotModel& robot, InverseDynamics& dynamics,
                           const LimitOptions& limits, double rate_hz = 200.0);

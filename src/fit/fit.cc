@@ -48,6 +48,9 @@ void ValidateOptions(const JointTrajectory& reference, const FitOptions& options
     if (!(l.torque_cap_nm[i] > 0.0))
       throw std::invalid_argument("fit: torque cap of model joint " + std::to_string(i) + " = " +
                                   Num(l.torque_cap_nm[i]) + " N m must be > 0");
+  if (l.collision_margin_m && !(*l.collision_margin_m >= 0.0 && *l.collision_margin_m <= kMaxCollisionMargin))
+    throw std::invalid_argument("fit.limits.collision.margin_m = " + Num(*l.collision_margin_m) + " must be in [0, " +
+                                Num(kMaxCollisionMargin) + "]");
   if (!(options.limit_margin >= 0.0 && options.limit_margin < 0.1))
     throw std::invalid_argument("fit: limit_margin = " + Num(options.limit_margin) + " must be in [0, 0.1)");
   if (options.hand.weight < 0.0)

@@ -46,7 +46,14 @@ struct LimitOptions {
   // stop threshold, so the servo tracks the torque within that share of its
   // threshold; nullopt = no cap (the thesis's effort-only force limit).
   std::optional<double> servo_error_fraction;
+  // self-collision: every pair MuJoCo can collide keeps a signed distance >=
+  // margin at every 200 Hz sample [m]; nullopt = no collision limit. Off by
+  // default until the fit converges with it on every clip (see README).
+  std::optional<double> collision_margin_m;
 };
+// The largest collision margin: the fit computes distances up to 6 cm and
+// screens rows up to 3 cm beyond the margin.
+inline constexpr double kMaxCollisionMargin = 0.03;  // [m]
 
 // The torque limit imposed on model joint `robot_index` with effort limit
 // `effort` [N m]: scale x effort, capped by torque_cap_nm. @pre torque_scale set.

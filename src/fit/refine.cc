@@ -85,6 +85,17 @@ std::string BrokenLimits(const Certificate& before, const Certificate& after) {
           << c.after.time_s << " s" << (c.before.met ? "" : " (was " + Ratio(c.before.ratio) + "x)");
     }
   }
+  // self-collision, pair by pair (a pair absent from `before` was farther
+  // than the certificate's query radius, so met)
+  for (const PairCheck& a : after.collision.pairs) {
+    const auto b = std::find_if(before.collision.pairs.begin(), before.collision.pairs.end(),
+                                [&](const PairCheck& p) { return p.pair == a.pair; });
+    const bool before_met = b == before.collision.pairs.end() || b->met;
+    const bool lost = before_met ? !a.met : a.min_distance_m < b->min_distance_m;
+    if (!lost) continue;
+    out << (out.tellp() > 0 ? "; " : "") << "self-collision " << a.pair << " " << a.min_distance_m << " m at t="
+        << a.time_s << " s" << (before_met ? "" : " (was " + Ratio(b->min_distance_m) + " m)");
+  }
   return out.str();
 }
 

@@ -15,12 +15,23 @@ namespace {
 // (sim/servo.h), which is zero along the reference, so it is no load on the
 // motor and is removed here (a 100 N m s/rad D term would otherwise put the
 // neck past its 9.6 N m effort at 0.1 rad/s).
-std::shared_ptr<const mjModel> MakeFreeSpaceModel(const RobotModel& robot) {
+//
+// With servo_step_s = h > 0 the servo's D gain adds kd h to each servoed
+// joint's rotor inertia: MuJoCo integrates joint damping implicitly, so a
+// joint of the replay at step h accelerates as (M + kd h) q̈ = motor torque
+// + ..., and a servo clamped at its effort cannot supply the kd h q̈ that
+// the feedback otherwise hides (the wrist yaw: kd h = 0.1 kg m^2, 3.4x its
+// own 0.03; its servo saturated at 0.62 of the effort by plain mj_inverse).
+std::shared_ptr<const mjModel> MakeFreeSpaceModel(const RobotModel& robot, double servo_step_s) {
+  if (!(servo_step_s >= 0.0))
+    throw std::invalid_argument(robot.path() + ": servo step " + std::to_string(servo_step_s) + " s must be >= 0");
   mjModel* copy = mj_copyModel(nullptr, robot.model());
   if (copy == nullptr) throw std::runtime_error(robot.path() + ": mj_copyModel failed");
   copy->opt.disableflags |= mjDSBL_CONSTRAINT | mjDSBL_CONTACT | mjDSBL_LIMIT | mjDSBL_SENSOR;
   for (const JointInfo& joint : robot.joints()) {
-    if (joint.actuator_id >= 0 && joint.kp > 0.0) copy->dof_damping[joint.dof_adr] = 0.0;
+    if (joint.actuator_id < 0 || joint.kp <= 0.0) continue;
+    copy->dof_damping[joint.dof_adr] = 0.0;
+    copy->dof_armature[joint.dof_adr] += joint.kd * servo_step_s;
   }
   return std::shared_ptr<const mjModel>(copy, [](const mjModel* m) { mj_deleteModel(const_cast<mjModel*>(m)); });
 }
@@ -33,8 +44,8 @@ mjData* MakeDataOrThrow(const mjModel* m, const std::string& origin) {
 
 }  // namespace
 
-MujocoInverseDynamics::MujocoInverseDynamics(const RobotModel& robot)
-    : MujocoInverseDynamics(robot, MakeFreeSpaceModel(robot)) {}
+MujocoInverseDynamics::MujocoInverseDynamics(const RobotModel& robot, double servo_step_s)
+    : MujocoInverseDynamics(robot, MakeFreeSpaceModel(robot, servo_step_s)) {}
 
 MujocoInverseDynamics::MujocoInverseDynamics(const RobotModel& robot,
                                              std::shared_ptr<const mjModel> model)

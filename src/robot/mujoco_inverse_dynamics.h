@@ -25,7 +25,11 @@ namespace odori {
 class MujocoInverseDynamics : public InverseDynamics {
  public:
   // `robot` must outlive this object. Joints are robot.joints() in order.
-  explicit MujocoInverseDynamics(const RobotModel& robot);
+  // servo_step_s: the replay's physics step h; each servoed joint's rotor
+  // inertia gains kd h, the inertia MuJoCo's implicit integration of the
+  // servo's D gain adds in the replay (see the .cc); 0 = the plain model.
+  // @throws std::invalid_argument for servo_step_s < 0.
+  explicit MujocoInverseDynamics(const RobotModel& robot, double servo_step_s = 0.0);
   ~MujocoInverseDynamics() override;
 
   int num_joints() const override;

@@ -4,7 +4,8 @@
 #   ODORI run CONFIG --quick --no-render --out OUT_DIR
 # and asserts: the exit status matches the config's `expect` (0 pass, 1 fail;
 # 2 or 3 always fail the check); for pass experiments the certificate holds
-# (certificate.all_met, every limits.<joint>.<kind> ratio <= 1 + 1e-9) and the
+# (certificate.all_met, every limits.<joint>.<kind> ratio <= 1 + 1e-9,
+# limits.collision.met), the replay logged no self-contact, and the
 # max tracking error / stop threshold stays below 1 for every joint; for fail
 # experiments the summary gives its reasons.
 set -uo pipefail
@@ -31,7 +32,13 @@ if s["verdict"] != ("pass" if status == 0 else "fail"):
 if expect == "pass":
     if not s["certificate"]["all_met"]:
         problems.append(f"certificate not met: {s['certificate']['violations']}")
+    if not s["limits"]["collision"]["met"]:
+        problems.append(f"limits.collision not met: {s['limits']['collision']}")
+    if s["replay"]["contacts"]:
+        problems.append(f"replay logged contacts: {s['replay']['contacts']}")
     for joint, limits in s["limits"].items():
+        if joint == "collision":
+            continue
         for kind, ratio in limits.items():
             if ratio is not None and ratio > 1 + 1e-9:
                 problems.append(f"limits.{joint}.{kind} = {ratio} > 1")

@@ -162,6 +162,22 @@ TEST(ConfigTest, WrongTypesAreRejected) {
   EXPECT_THAT(ErrorOf("- a\n- b\n"), HasSubstr("exp/test.yaml: the config must be a YAML map"));
 }
 
+TEST(ConfigTest, SelfContactStopsIsABoolDefaultingToTrue) {
+  EXPECT_TRUE(Parse("").replay.self_contact_stops);
+  EXPECT_TRUE(ReplayOptions().self_contact_stops);
+  EXPECT_FALSE(Parse("replay: {self_contact_stops: false}").replay.self_contact_stops);
+  EXPECT_TRUE(Parse("replay: {self_collision: false, self_contact_stops: true}").replay.self_contact_stops);
+  EXPECT_FALSE(Parse("", {ParseOverride("replay.self_contact_stops=false")}).replay.self_contact_stops);
+  EXPECT_EQ(ErrorOf("replay:\n  self_contact_stops: sometimes\n"),
+            "exp/test.yaml:2: replay.self_contact_stops = sometimes must be true or false");
+  EXPECT_THAT(ErrorOf("replay: {self_contact_stops: 1.5}"),
+              HasSubstr("replay.self_contact_stops = 1.5 must be true or false"));
+  // the resolved config writes it and reads it back
+  const std::string text = ResolvedConfigYaml(Parse("replay: {self_contact_stops: false}"));
+  EXPECT_THAT(text, HasSubstr("self_contact_stops: false"));
+  EXPECT_FALSE(ParseConfig(text, "config.resolved.yaml", "/nonexistent-dir").replay.self_contact_stops);
+}
+
 TEST(ConfigTest, EnumsListTheirChoices) {
   EXPECT_THAT(ErrorOf("fit: {solver: lbfgs}"), HasSubstr("fit.solver = lbfgs must be one of alm|thesis|none"));
   EXPECT_THAT(ErrorOf("fit: {limits: {velocity: {mode: half}}}"),

@@ -73,7 +73,8 @@ TEST_F(PipelineTest, SummaryAgreesWithTheOutcomeAndHasEveryTiming) {
   EXPECT_EQ(s["reasons"].size(), outcomes_[0]->reasons.size());
   for (const char* stage : {"retarget", "fit", "refine", "replay", "render", "report", "total"})
     EXPECT_TRUE(s["timings_s"][stage].is_number()) << stage;
-  EXPECT_EQ(s["limits"].size(), 18u);  // every joint of the model is certified
+  EXPECT_EQ(s["limits"].size(), 19u);  // 18 joints and the self-collision limit
+  EXPECT_TRUE(s["limits"]["collision"]["min_distance_m"].is_number());  // every joint of the model is certified
   EXPECT_EQ(s["fit"]["solver"], "alm");
   // the spline covers the reference and every joint of it
   const CubicSpline spline = ReadSplineJson((*root_ / "a" / "spline.json").string());

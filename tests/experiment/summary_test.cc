@@ -36,6 +36,20 @@ TEST(VerdictTest, ReasonsListEveryCauseOnce) {
                                    "servo stop: RARM_JOINT3 tracking error 0.0712 rad > threshold 0.0485 rad at t=3.405 s"));
 }
 
+TEST(VerdictTest, SelfContactIsAReasonNamingBothLinksAndTheTime) {
+  FitResult fit;
+  ReplayResult replay;
+  StopEvent stop;
+  stop.time_s = 6.41;
+  stop.reason = "self-contact";
+  stop.body1 = "RARM_LINK5";
+  stop.body2 = "LARM_LINK5";
+  replay.stop = stop;
+  std::vector<std::string> reasons;
+  EXPECT_FALSE(Verdict(fit, replay, &reasons));
+  EXPECT_THAT(reasons, ElementsAre("self-contact: RARM_LINK5 with LARM_LINK5 at t=6.410 s"));
+}
+
 TEST(VerdictTest, SimulatorFailureIsAReason) {
   FitResult fit;
   ReplayResult replay;
@@ -140,6 +154,24 @@ TEST_F(SummaryJsonTest, StopIsWrittenWithItsFields) {
   EXPECT_EQ(j["replay"]["stop"]["joint"], "RARM_JOINT0");
   EXPECT_EQ(j["replay"]["stop"]["error_rad"], 0.09);
   EXPECT_EQ(j["replay"]["stop"]["threshold_rad"], 0.08);
+}
+
+TEST_F(SummaryJsonTest, SelfContactStopNamesBothLinks) {
+  replay_.completed = false;
+  StopEvent stop;
+  stop.time_s = 6.41;
+  stop.reason = "self-contact";
+  stop.body1 = "RARM_LINK5";
+  stop.body2 = "LARM_LINK5";
+  replay_.stop = stop;
+  replay_.contacts = {ContactEvent{6.41, "RARM_LINK5", "LARM_LINK5", "RARM_palm", "LARM_palm"}};
+  const nlohmann::json j = nlohmann::json::parse(SummaryJson(record_));
+  EXPECT_EQ(j["replay"]["stop"]["reason"], "self-contact");
+  EXPECT_EQ(j["replay"]["stop"]["body1"], "RARM_LINK5");
+  EXPECT_EQ(j["replay"]["stop"]["body2"], "LARM_LINK5");
+  EXPECT_EQ(j["replay"]["stop"]["joint"], "");
+  EXPECT_EQ(j["replay"]["stop"]["time_s"], 6.41);
+  EXPECT_EQ(j["replay"]["contacts"][0]["body1"], "RARM_LINK5");
 }
 
 }  // namespace

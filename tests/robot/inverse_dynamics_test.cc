@@ -197,6 +197,23 @@ TEST_F(InverseDynamicsTest, ServoDampingIsNoLoad) {
   }
 }
 
+// The replay's step h: MuJoCo's implicit damping makes a servoed joint
+// accelerate as (M + kd h) q̈, so the torque its servo must give gains
+// kd h q̈ per joint, and nothing else changes.
+TEST_F(InverseDynamicsTest, TheReplaysStepAddsTheServoDampingAsInertia) {
+  constexpr double kStep = 0.001;
+  MujocoInverseDynamics replay_dynamics(robot_, kStep);
+  std::mt19937 rng(17);
+  for (int trial = 0; trial < 10; ++trial) {
+    const State s = RandomState(robot_, rng);
+    const Eigen::VectorXd plain = dynamics_.Compute(s.q, s.qd, s.qdd);
+    const Eigen::VectorXd stepped = replay_dynamics.Compute(s.q, s.qd, s.qdd);
+    for (int i = 0; i < robot_.num_joints(); ++i)
+      EXPECT_NEAR(stepped[i] - plain[i], robot_.joints()[i].kd * kStep * s.qdd[i], 1e-9) << robot_.joints()[i].name;
+  }
+  EXPECT_THROW(MujocoInverseDynamics(robot_, -1e-3), std::invalid_argument);
+}
+
 TEST_F(InverseDynamicsTest, ClonesAgreeAndRunOnTwoThreads) {
   std::mt19937 rng(21);
   std::vector<State> states;

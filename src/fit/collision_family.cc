@@ -1,0 +1,189 @@
+#include "fit/collision_family.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "fit/certificate.h"
+
+namespace odori::fit_internal {
+
+struct CollisionFamily::Sample {
+  SampleWeight weight;
+  double time_s = 0.0;
+  SpanParams params;         // joints with unknowns in the span
+  std::vector<int> columns;  // robot index of params.joints
+  std::vector<int> rows;     // the pair of each screened row
+  std::vector<double> d;     // per row, at the current point [m]
+  Eigen::MatrixXd grad;      // rows x params.vars, dd/dx at the current point [m/rad]
+};
+
+namespace {
+
+// g = (target - d) / s of one (sample, pair) row as sqrt(mu) max(0, g + lambda/mu),
+// d and dd/dx as the evaluation callback left them for the current point.
+class CollisionCost : public ceres::CostFunction {
+ public:
+  CollisionCost(const CollisionFamily::Sample* sample, int row, std::vector<int> cols, double target,
+                const double* lambda, const double* mu)
+      : sample_(sample), row_(row), cols_(std::move(cols)), target_(target), lambda_(lambda), mu_(mu) {
+    set_num_residuals(1);
+    for (size_t b = 0; b < cols_.size(); ++b) mutable_parameter_block_sizes()->push_back(1);
+  }
+  bool Evaluate(double const* const*, double* residuals, double** jacobians) const override;
+
+ private:
+  const CollisionFamily::Sample* sample_;
+  int row_;
+  std::vector<int> cols_;  // columns of sample_->grad
+  double target_;
+  const double* lambda_;
+  const double* mu_;
+};
+
+}  // namespace
+
+bool CollisionCost::Evaluate(double const* const*, double* residuals, double** jacobians) const {
+  const double mu = *mu_, sqrt_mu = std::sqrt(mu);
+  const double d = sample_->d[row_];
+  const double a = (target_ - d) / kCollisionScale + *lambda_ / mu;
+  residuals[0] = a > 0.0 ? sqrt_mu * a : 0.0;
+  if (!jacobians) return true;
+  const double f = a > 0.0 ? -sqrt_mu / kCollisionScale : 0.0;
+  for (size_t b = 0; b < cols_.size(); ++b)
+    if (jacobians[b]) jacobians[b][0] = f * sample_->grad(row_, cols_[b]);
+  return true;
+}
+
+CollisionFamily::CollisionFamily(const ProblemLayout& layout, const std::vector<int>& robot_index,
+                                 const RobotModel& robot, double margin_m, double rate_hz, double limit_margin,
+                                 int threads, const double* mu)
+    : layout_(layout),
+      robot_index_(robot_index),
+      num_robot_joints_(robot.num_joints()),
+      margin_m_(margin_m),
+      target_m_(margin_m + limit_margin * kCollisionScale),
+      mu_(mu) {
+  collision_.push_back(std::make_unique<SelfCollision>(robot, kCollisionQueryRadius));
+  for (int t = 1; t < std::max(1, threads); ++t) collision_.push_back(collision_.front()->Clone());
+  const CubicSpline& s = layout_.start;
+  const int n = static_cast<int>(std::floor((s.end_time_s() - s.t0_s()) * rate_hz + 1e-9)) + 1;
+  const std::vector<SampleWeight> grid =
+      ComputeSampleWeights(s.t0_s(), s.knot_period_s(), s.num_spans(), s.t0_s(), rate_hz, n);
+  std::vector<int> all(s.num_joints());
+  for (int j = 0; j < s.num_joints(); ++j) all[j] = j;
+  for (int g = 0; g < n; ++g) {
+    if (!layout_.SpanHasAnyVars(grid[g].span)) continue;
+    auto sample = std::make_unique<Sample>();
+    sample->weight = grid[g];
+    sample->time_s = s.t0_s() + g / rate_hz;
+    sample->params = MakeSpanParams(layout_, all, grid[g].span, true);
+    for (int j : sample->params.joints) sample->columns.push_back(robot_index_[j]);
+    samples_.push_back(std::move(sample));
+  }
+  lambda_.assign(samples_.size() * num_pairs(), 0.0);
+  last_d_ = Eigen::MatrixXd::Constant(static_cast<int>(samples_.size()), num_pairs(), kCollisionQueryRadius);
+}
+
+CollisionFamily::~CollisionFamily() = default;
+
+Eigen::VectorXd CollisionFamily::PoseAt(const std::vector<double>& x, const SampleWeight& w) const {
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(num_robot_joints_);
+  double p[4];
+  for (int j = 0; j < layout_.start.num_joints(); ++j) {
+    layout_.SpanPoints(x, j, w.span, p);
+    for (int c = 0; c < 4; ++c) q[robot_index_[j]] += w.value[c] * p[c];
+  }
+  return q;
+}
+
+void CollisionFamily::MeasureAll(const std::vector<double>& x) {
+  ParallelFor(static_cast<int>(samples_.size()), static_cast<int>(collision_.size()), [&](int t, int i) {
+    last_d_.row(i) = collision_[t]->Distances(PoseAt(x, samples_[i]->weight)).transpose();
+  });
+}
+
+double CollisionFamily::Measure(bool update, double* complementarity, std::map<int, Worst>* worst) {
+  double max_g = -std::numeric_limits<double>::infinity();
+  const int np = num_pairs();
+  for (size_t i = 0; i < samples_.size(); ++i) {
+    for (int p = 0; p < np; ++p) {
+      const double d = last_d_(static_cast<int>(i), p);
+      const double g = (target_m_ - d) / kCollisionScale;
+      double& lambda = lambda_[i * np + p];
+      if (update) lambda = std::max(0.0, lambda + *mu_ * g);
+      *complementarity = std::max(*complementarity, std::min(lambda, -g));
+      max_g = std::max(max_g, g);
+      if (worst && d < margin_m_ - kCollisionTolerance) {
+        auto it = worst->find(p);
+        if (it == worst->end() || d < it->second.distance_m) (*worst)[p] = {d, samples_[i]->time_s};
+      }
+    }
+  }
+  return max_g;
+}
+
+void CollisionFamily::Prepare(const std::vector<double>& x) {
+  ParallelFor(static_cast<int>(active_.size()), static_cast<int>(collision_.size()), [&](int t, int i) {
+    Sample& s = *samples_[active_[i]];
+    const std::vector<PairDistance> near = collision_[t]->Near(PoseAt(x, s.weight), true);
+    // both lists are in pair order
+    size_t k = 0;
+    for (size_t r = 0; r < s.rows.size(); ++r) {
+      while (k < near.size() && near[k].pair < s.rows[r]) ++k;
+      const bool found = k < near.size() && near[k].pair == s.rows[r];
+      s.d[r] = found ? near[k].distance_m : kCollisionQueryRadius;
+      s.grad.row(static_cast<int>(r)).setZero();
+      if (!found) continue;
+      for (size_t jj = 0; jj < s.params.joints.size(); ++jj) {
+        const double dq = near[k].gradient[s.columns[jj]];
+        for (int c = 0; c < 4; ++c)
+          if (s.params.slot[jj][c] >= 0) s.grad(static_cast<int>(r), s.params.slot[jj][c]) += dq * s.weight.value[c];
+      }
+    }
+  });
+}
+
+double CollisionFamily::MaxViolation() const {
+  return samples_.empty() ? -std::numeric_limits<double>::infinity() : (target_m_ - last_d_.minCoeff()) / kCollisionScale;
+}
+
+void CollisionFamily::Screen(const std::vector<double>& x) {
+  const int np = num_pairs();
+  active_.clear();
+  for (size_t i = 0; i < samples_.size(); ++i) {
+    Sample& s = *samples_[i];
+    s.rows.clear();
+    for (int p = 0; p < np; ++p)
+      if (last_d_(static_cast<int>(i), p) < margin_m_ + kCollisionScreen || lambda_[i * np + p] > 0.0) s.rows.push_back(p);
+    s.d.assign(s.rows.size(), kCollisionQueryRadius);
+    s.grad = Eigen::MatrixXd::Zero(static_cast<int>(s.rows.size()), static_cast<int>(s.params.vars.size()));
+    if (!s.rows.empty()) active_.push_back(static_cast<int>(i));
+  }
+  Prepare(x);
+  // one residual per row, over the unknowns of the joints that move the pair
+  costs_.clear();
+  cost_vars_.clear();
+  const Eigen::MatrixXd& levers = collision_.front()->levers();
+  for (int i : active_) {
+    const Sample& s = *samples_[i];
+    for (size_t r = 0; r < s.rows.size(); ++r) {
+      std::vector<int> cols;
+      for (size_t jj = 0; jj < s.params.joints.size(); ++jj) {
+        if (levers(s.rows[r], s.columns[jj]) == 0.0) continue;
+        for (int c = 0; c < 4; ++c) {
+          const int slot = s.params.slot[jj][c];
+          if (slot >= 0 && std::find(cols.begin(), cols.end(), slot) == cols.end()) cols.push_back(slot);
+        }
+      }
+      if (cols.empty()) continue;
+      std::vector<int> vars;
+      for (int c : cols) vars.push_back(s.params.vars[c]);
+      costs_.push_back(std::make_unique<CollisionCost>(&s, static_cast<int>(r), cols, target_m_,
+                                                        &lambda_[static_cast<size_t>(i) * np + s.rows[r]], mu_));
+      cost_vars_.push_back(std::move(vars));
+    }
+  }
+}
+
+}  // namespace odori::fit_internal
