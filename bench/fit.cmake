@@ -3,3 +3,8 @@
 if(TARGET odori_fit AND TARGET odori_motion)
   odori_add_bench(fit_bench ${CMAKE_CURRENT_SOURCE_DIR}/fit_bench.cc odori::fit odori::motion odori::robot)
 endif()
+# The self-collision limit's cost (issue 13): collision margin 1 cm against
+# off at every default limit, salsa windows.
+if(TARGET odori_fit AND TARGET odori_motion)
+  odori_add_bench(collision_bench ${CMAKE_CURRENT_SOURCE_DIR}/collision_bench.cc odori::fit odori::motion odori::robot)
+endif()

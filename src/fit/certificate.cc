@@ -106,7 +106,7 @@ void CertifyCollision(const CubicSpline& spline, const RobotModel& robot, const 
 }  // namespace
 
 Certificate CertifySpline(const CubicSpline& spline, const RobotModel& robot, InverseDynamics& dynamics,
-                          const LimitOptions& limits, double rate_hz) {
+                          const LimitOptions& limits, double rate_hz, bool collision) {
   Certificate cert;
   const int nj = spline.num_joints();
   std::vector<int> robot_index(nj);
@@ -177,7 +177,7 @@ Certificate CertifySpline(const CubicSpline& spline, const RobotModel& robot, In
     }
   }
   for (int j = 0; j < nj; ++j) Finish(cert.joints[j].joint, "torque", &cert.joints[j].torque, &cert);
-  CertifyCollision(spline, robot, robot_index, weights, robot_q, limits, rate_hz, &cert);
+  if (collision) CertifyCollision(spline, robot, robot_index, weights, robot_q, limits, rate_hz, &cert);
   return cert;
 }
 

@@ -87,7 +87,10 @@ struct Certificate {
 // still reports the distances (enabled = false, met = true).
 // Joints of the spline missing from the model are an error
 // (std::invalid_argument naming the joint).
+// With collision = false the self-collision check is skipped (collision
+// stays empty, enabled = false): refinement's many span certificates when
+// the limit is off.
 Certificate CertifySpline(const CubicSpline& spline, const RobotModel& robot, InverseDynamics& dynamics,
-                          const LimitOptions& limits, double rate_hz = 200.0);
+                          const LimitOptions& limits, double rate_hz = 200.0, bool collision = true);
 
 }  // namespace odori

@@ -106,7 +106,8 @@ Certificate SpanCertificate(const CubicSpline& spline, int first_span, int last_
                             InverseDynamics& dynamics, const LimitOptions& limits, double rate_hz) {
   const CubicSpline part(spline.t0_s() + first_span * spline.knot_period_s(), spline.knot_period_s(),
                          spline.joint_names(), spline.control_points().middleRows(first_span, last_span - first_span + 4));
-  return CertifySpline(part, robot, dynamics, limits, rate_hz);
+  // the collision check only when it is a limit: the blend certifies pieces thousands of times
+  return CertifySpline(part, robot, dynamics, limits, rate_hz, limits.collision_margin_m.has_value());
 }
 
 bool OnGrid(double samples) { return std::abs(samples - std::round(samples)) < 1e-9 * std::max(1.0, samples); }
