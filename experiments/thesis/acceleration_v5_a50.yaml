@@ -10,6 +10,9 @@ description: >-
   the right wrist hits the waist (contact BODY-RARM_LINK5, then RARM_LINK4 and LARM_LINK4) and the
   blocked RARM_JOINT2 trips the 2%-of-range stop at about 1.9 s: the fit has no self-collision
   constraint, and the dancer's hands pass where HRP-2's wide waist is.
+  Re-measured on 2026-12-17 (full clip, with the self-contact stop and the servo's D gain
+  as rotor inertia in the fit's torque): fail, RMS 0.1163 rad, certificate met; the replay stops at a self-contact BODY-RARM_LINK5 at 1.883 s. Along the
+  reference the closest pair is waist|LARM_palm at -121.6 mm (no collision limit: the thesis had none).
 expect: fail
 motion:
   source: ../../../shared/mocap/cmu_60_12_salsa_lead.bvh
