@@ -16,23 +16,19 @@
 #include "fit/fit.h"
 #include "motion/retarget.h"
 #include "robot/mujoco_inverse_dynamics.h"
+#include "salsa_clips.h"
 
 namespace odori {
 namespace {
 
-const RobotModel& Robot() {
-  static const RobotModel* robot = new RobotModel(RobotModel::Load("models/hrp2_upper.xml"));
-  return *robot;
-}
+using bench::Robot;
 
-// The first `duration_s` of the clip retargeted at 200 Hz (trim 0.05 s).
+// The first `duration_s` of the clip (trim 0.05 s), cached per window.
 const JointTrajectory& Clip(const std::string& path, double duration_s) {
   static std::map<std::pair<std::string, double>, JointTrajectory> cache;
   const auto key = std::make_pair(path, duration_s);
   if (auto it = cache.find(key); it != cache.end()) return it->second;
-  RetargetOptions options;
-  options.trim_start_s = 0.05;  // the CMU lead-in frames (mocap README)
-  JointTrajectory ref = RetargetFile(path, Robot(), options).trajectory;
+  JointTrajectory ref = bench::RetargetedClip(path);
   const int keep = std::min(ref.num_samples(), static_cast<int>(duration_s * ref.rate_hz) + 1);
   ref.angles = Eigen::MatrixXd(ref.angles.topRows(keep));
   return cache.emplace(key, std::move(ref)).first->second;

@@ -14,14 +14,12 @@
 #include "fit/fit.h"
 #include "motion/retarget.h"
 #include "robot/mujoco_inverse_dynamics.h"
+#include "salsa_clips.h"
 
 namespace odori {
 namespace {
 
-const RobotModel& Robot() {
-  static const RobotModel* robot = new RobotModel(RobotModel::Load("models/hrp2_upper.xml"));
-  return *robot;
-}
+using bench::Robot;
 
 // The clip retargeted at 200 Hz, looped (whole repeats, then cut) to `duration_s` when > 0.
 const JointTrajectory& Clip(const std::string& path, double duration_s) {
@@ -29,9 +27,7 @@ const JointTrajectory& Clip(const std::string& path, double duration_s) {
   auto key = std::make_pair(path, duration_s);
   auto it = cache.find(key);
   if (it != cache.end()) return it->second;
-  RetargetOptions options;
-  options.trim_start_s = 0.05;  // the CMU lead-in frames (mocap README)
-  JointTrajectory ref = RetargetFile(path, Robot(), options).trajectory;
+  JointTrajectory ref = bench::RetargetedClip(path);
   if (duration_s > 0.0) {
     const int n = ref.num_samples();
     const int want = static_cast<int>(duration_s * ref.rate_hz) + 1;

@@ -48,11 +48,11 @@ constexpr double kStopFraction = 0.5;
 constexpr double kStopFractionWarm = 0.05;
 constexpr double kStallRatio = 0.99;           // a round that kept this much of the violation made no progress
 constexpr double kStallMuFactor = 1e-4;        // penalty relaxation after a stall
-constexpr double kBoundTouch = 1e-12;
+constexpr double kBoundTouch = 1e-12;  // |x - bound| counted as on the bound [rad]
 // A round is undone when it leaves a pair deeper below the collision target
 // than the round before by more than this (in units of kCollisionScale:
 // 0.5 = 5 mm), and deeper than this below it.
-constexpr double kCollisionRevert = 0.5;  // |x - bound| counted as on the bound [rad]
+constexpr double kCollisionRevert = 0.5;
 
 std::string Format(const char* fmt, double a) {
   char buf[64];
@@ -740,7 +740,8 @@ class AlmProblem : public ceres::EvaluationCallback {
         if (evaluate_jacobians && AnyTorqueRowActive(d)) TorqueJacobian(*dynamics_[t], d, q, qd, qdd);
       });
     }
-    if (collision_ && new_evaluation_point) collision_->Prepare(*x_);
+    // distances at every new point, their gradients only when Ceres asks for Jacobians
+    if (collision_ && (new_evaluation_point || evaluate_jacobians)) collision_->Prepare(*x_, evaluate_jacobians);
     if (new_evaluation_point || evaluate_jacobians) {
       ParallelFor(static_cast<int>(hand_data_.size()), num_threads(), [&](int, int i) {
         HandSampleData& d = *hand_data_[i];

@@ -123,16 +123,17 @@ double CollisionFamily::Measure(bool update, double* complementarity, std::map<i
   return max_g;
 }
 
-void CollisionFamily::Prepare(const std::vector<double>& x) {
+void CollisionFamily::Prepare(const std::vector<double>& x, bool gradients) {
   ParallelFor(static_cast<int>(active_.size()), static_cast<int>(collision_.size()), [&](int t, int i) {
     Sample& s = *samples_[active_[i]];
-    const std::vector<PairDistance> near = collision_[t]->Near(PoseAt(x, s.weight), true);
+    const std::vector<PairDistance> near = collision_[t]->Near(PoseAt(x, s.weight), gradients);
     // both lists are in pair order
     size_t k = 0;
     for (size_t r = 0; r < s.rows.size(); ++r) {
       while (k < near.size() && near[k].pair < s.rows[r]) ++k;
       const bool found = k < near.size() && near[k].pair == s.rows[r];
       s.d[r] = found ? near[k].distance_m : kCollisionQueryRadius;
+      if (!gradients) continue;
       s.grad.row(static_cast<int>(r)).setZero();
       if (!found) continue;
       for (size_t jj = 0; jj < s.params.joints.size(); ++jj) {
@@ -160,7 +161,7 @@ void CollisionFamily::Screen(const std::vector<double>& x) {
     s.grad = Eigen::MatrixXd::Zero(static_cast<int>(s.rows.size()), static_cast<int>(s.params.vars.size()));
     if (!s.rows.empty()) active_.push_back(static_cast<int>(i));
   }
-  Prepare(x);
+  Prepare(x, true);
   // one residual per row, over the unknowns of the joints that move the pair
   costs_.clear();
   cost_vars_.clear();

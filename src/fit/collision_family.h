@@ -64,8 +64,9 @@ class CollisionFamily {
   // Rows of the next inner problem: near pairs and those with a
   // multiplier, evaluated at x.
   void Screen(const std::vector<double>& x);
-  // Distances and gradients of the rows' samples at x (the evaluation callback).
-  void Prepare(const std::vector<double>& x);
+  // Distances of the rows' samples at x, and their gradients when
+  // `gradients` (the evaluation callback: candidate points need no Jacobian).
+  void Prepare(const std::vector<double>& x, bool gradients);
 
   // The residual blocks of the screened rows and their unknowns.
   const std::vector<std::unique_ptr<ceres::CostFunction>>& costs() const { return costs_; }

@@ -1,0 +1,28 @@
+// Shared by the fit benchmarks: the HRP-2 model and the CMU salsa clips
+// retargeted at 200 Hz with the lead-in trimmed, each read once.
+#pragma once
+
+#include <map>
+#include <string>
+
+#include "motion/retarget.h"
+#include "robot/robot_model.h"
+
+namespace odori::bench {
+
+inline const RobotModel& Robot() {
+  static const RobotModel* robot = new RobotModel(RobotModel::Load("models/hrp2_upper.xml"));
+  return *robot;
+}
+
+// The clip at `path` retargeted at 200 Hz, trim 0.05 s (the CMU lead-in
+// frames, mocap README); cached per path.
+inline const JointTrajectory& RetargetedClip(const std::string& path) {
+  static std::map<std::string, JointTrajectory> cache;
+  if (auto it = cache.find(path); it != cache.end()) return it->second;
+  RetargetOptions options;
+  options.trim_start_s = 0.05;
+  return cache.emplace(path, RetargetFile(path, Robot(), options).trajectory).first->second;
+}
+
+}  // namespace odori::bench
