@@ -775,6 +775,7 @@ class AlmProblem : public ceres::EvaluationCallback {
   // drops to zero is no longer a violation.
   double Measure(const std::vector<double>& x, bool update, std::map<std::pair<int, int>, Worst>* worst) {
     double max_g = -std::numeric_limits<double>::infinity();
+    family_g_.fill(-std::numeric_limits<double>::infinity());
     complementarity_ = 0.0;
     auto step = [&](double* lambda, double g) {
       if (update) *lambda = std::max(0.0, *lambda + mu_ * g);
@@ -787,6 +788,7 @@ class AlmProblem : public ceres::EvaluationCallback {
       const double inset = 0.1 * in_.options->limit_margin * (upper_[v] - lower_[v]);
       const double g_lo = (lower_[v] + inset - x[v]) / range, g_hi = (x[v] - upper_[v] + inset) / range;
       max_g = std::max({max_g, g_lo, g_hi});
+      family_g_[0] = std::max({family_g_[0], g_lo, g_hi});
       step(&lambda_bound_[2 * v], g_lo);
       step(&lambda_bound_[2 * v + 1], g_hi);
       const double out = std::max(lower_[v] - x[v], x[v] - upper_[v]);
@@ -804,6 +806,7 @@ class AlmProblem : public ceres::EvaluationCallback {
       const std::array<double, 4> p = {pp[0], pp[1], pp[2], pp[3]};
       const double g = ConstraintG(c, p, knot_period_s_, nullptr);
       max_g = std::max(max_g, g);
+      family_g_[c.order] = std::max(family_g_[c.order], g);
       step(&lambda_span_[i], g);
       double u = 0.0;
       const double peak = ConstraintPeak(c, p, knot_period_s_, &u);
@@ -822,6 +825,7 @@ class AlmProblem : public ceres::EvaluationCallback {
           const double tau = std::abs(last_tau_(g, row.robot_index));
           const double gv = (tau - row.target) / row.target;
           max_g = std::max(max_g, gv);
+          family_g_[3] = std::max(family_g_[3], gv);
           step(&lambda_tau_[g * nr + r], gv);
           const double ratio = tau / row.limit;
           if (worst && ratio > 1.0) {
@@ -834,7 +838,9 @@ class AlmProblem : public ceres::EvaluationCallback {
     }
     if (collision_) {
       if (worst) collision_worst_.clear();
-      max_g = std::max(max_g, collision_->Measure(update, &complementarity_, worst ? &collision_worst_ : nullptr));
+      const double gc = collision_->Measure(update, &complementarity_, worst ? &collision_worst_ : nullptr);
+      family_g_[4] = gc;
+      max_g = std::max(max_g, gc);
     }
     return max_g;
   }
@@ -874,9 +880,10 @@ class AlmProblem : public ceres::EvaluationCallback {
     }
   }
 
-  // One Ceres solve of the current augmented Lagrangian (unconstrained:
-  // every limit, the angle bounds included, is in the residuals), then the
-  // first-order optimality check: the gradient must vanish.
+  // One Ceres solve of the current augmented Lagrangian (every limit is in
+  // the residuals; with self-collision the angle bounds are also its box), then the
+  // first-order optimality check: the gradient must vanish, but for the
+  // components that push an unknown on its bound outwards.
   int SolveInner(std::vector<double>* x, std::string* message) {
     x_ = x;
     ceres::Problem::Options po;
@@ -888,6 +895,17 @@ class AlmProblem : public ceres::EvaluationCallback {
       problem.AddParameterBlock(&(*x)[v], 1);
       blocks.push_back(&(*x)[v]);
     }
+    // With self-collision, the angle bounds are also the solve's box (the
+    // residuals then only hold the inset): as penalties alone, the collision
+    // rows pushed the chest 3% of its range past a bound on the 14 s salsa,
+    // and 30 rounds stalled there (certified in 8 with the box). Without it,
+    // penalties only: Ceres 2.1's projected steps stop 9e-5 short of a
+    // bounded least-squares optimum (AlmFitTest.BoundedProblem...).
+    if (collision_)
+      for (int v : bound_vars_) {
+        problem.SetParameterLowerBound(&(*x)[v], 0, lower_[v]);
+        problem.SetParameterUpperBound(&(*x)[v], 0, upper_[v]);
+      }
     auto add = [&](ceres::CostFunction* cost, const std::vector<int>& vars) {
       std::vector<double*> pb;
       for (int v : vars) pb.push_back(&(*x)[v]);
@@ -923,7 +941,11 @@ class AlmProblem : public ceres::EvaluationCallback {
     eo.parameter_blocks = blocks;
     problem.Evaluate(eo, &cost, nullptr, &grad, nullptr);
     last_kkt_ = 0.0;
-    for (double g : grad) last_kkt_ = std::max(last_kkt_, std::abs(g));
+    for (int v = 0; v < layout_.num_vars; ++v) {
+      const double g = grad[v];
+      const bool held = (g > 0.0 && (*x)[v] <= lower_[v] + kBoundTouch) || (g < 0.0 && (*x)[v] >= upper_[v] - kBoundTouch);
+      if (!held) last_kkt_ = std::max(last_kkt_, std::abs(g));
+    }
     return static_cast<int>(summary.iterations.size()) - 1;
   }
 
@@ -966,10 +988,14 @@ class AlmProblem : public ceres::EvaluationCallback {
         // the waist in one round), is undone under a stronger penalty
         const double violation = collision_->MaxViolation();
         if (violation > std::max(collision_violation + kCollisionRevert, kCollisionRevert)) {
+          if (trace_) std::fprintf(stderr, "alm round %d: mu %.3g reverted (collision violation %.3g)\n", outer, mu_, violation);
+          // the pairs it stepped into become rows; only a round that broke
+          // no new pair gets a stronger penalty
+          const int added = collision_->ForceNear();
           x = x_before;
           collision_->MeasureAll(x);
           if (!torque_rows_.empty()) last_tau_ = AllTorques(x);
-          mu_ = std::min(kMuMax, mu_ * kMuGrowth);
+          if (added == 0) mu_ = std::min(kMuMax, mu_ * kMuGrowth);
           stalled_ = 0;
           continue;
         }
@@ -980,15 +1006,23 @@ class AlmProblem : public ceres::EvaluationCallback {
       if (trace_) {
         double closest = std::numeric_limits<double>::infinity();
         for (const auto& [pair, w] : collision_worst_) closest = std::min(closest, w.distance_m);
-        std::fprintf(stderr, "alm round %d: mu %.3g max_g %.4g compl %.3g worst %zu collision rows %zu below margin %zu (min %.4g m) kkt %.3g\n",
+        std::fprintf(stderr, "alm round %d: mu %.3g max_g %.4g compl %.3g worst %zu collision rows %zu below margin %zu (min %.4g m) kkt %.3g g[bound vel acc tau coll] %.3g %.3g %.3g %.3g %.3g\n",
                      outer, mu_, max_g, complementarity_, worst.size(), collision_ ? collision_->costs().size() : 0,
-                     collision_worst_.size(), closest, last_kkt_);
+                     collision_worst_.size(), closest, last_kkt_, family_g_[0], family_g_[1], family_g_[2],
+                     family_g_[3], family_g_[4]);
       }
       // done: every enforced peak within its limit, the targets (inside by the
       // margin) met to kStopFraction of the margin, and the multipliers
       // complementary (first-order optimal)
       const double close = (in_.warm_start ? kStopFractionWarm : kStopFraction) * in_.options->limit_margin;
-      if (worst.empty() && collision_worst_.empty() && max_g <= close && complementarity_ <= kStopComplementarity) {
+      // The collision target sits limit_margin x kCollisionScale (1 µm)
+      // above the margin, so its stop is the margin itself: asking for half
+      // of that micrometre cost rounds at growing penalty on the 14 s salsa
+      // that moved a distance by 0.2 µm.
+      const double kinematic_g = *std::max_element(family_g_.begin(), family_g_.begin() + 4);
+      const bool collision_met = !collision_ || family_g_[4] <= in_.options->limit_margin;
+      if (worst.empty() && collision_worst_.empty() && kinematic_g <= close && collision_met &&
+          complementarity_ <= kStopComplementarity) {
         out.converged = true;
         break;
       }
@@ -1078,6 +1112,8 @@ class AlmProblem : public ceres::EvaluationCallback {
   int stalled_ = 0;
   std::vector<double>* x_ = nullptr;
   double last_kkt_ = 0.0;
+  // max g per family at the last Measure: angle bound, velocity, acceleration, torque, collision
+  std::array<double, 5> family_g_{};
   bool trace_ = std::getenv("ODORI_ALM_TRACE") != nullptr;  // one line per round on stderr (development)
 };
 

@@ -82,6 +82,7 @@ CollisionFamily::CollisionFamily(const ProblemLayout& layout, const std::vector<
     samples_.push_back(std::move(sample));
   }
   lambda_.assign(samples_.size() * num_pairs(), 0.0);
+  forced_.assign(samples_.size() * num_pairs(), false);
   last_d_ = Eigen::MatrixXd::Constant(static_cast<int>(samples_.size()), num_pairs(), kCollisionQueryRadius);
 }
 
@@ -126,7 +127,7 @@ double CollisionFamily::Measure(bool update, double* complementarity, std::map<i
 void CollisionFamily::Prepare(const std::vector<double>& x, bool gradients) {
   ParallelFor(static_cast<int>(active_.size()), static_cast<int>(collision_.size()), [&](int t, int i) {
     Sample& s = *samples_[active_[i]];
-    const std::vector<PairDistance> near = collision_[t]->Near(PoseAt(x, s.weight), gradients);
+    const std::vector<PairDistance> near = collision_[t]->Near(PoseAt(x, s.weight), gradients, &s.rows);
     // both lists are in pair order
     size_t k = 0;
     for (size_t r = 0; r < s.rows.size(); ++r) {
@@ -149,14 +150,40 @@ double CollisionFamily::MaxViolation() const {
   return samples_.empty() ? -std::numeric_limits<double>::infinity() : (target_m_ - last_d_.minCoeff()) / kCollisionScale;
 }
 
+int CollisionFamily::ForceNear() {
+  const std::vector<bool> minima = NearMinima();
+  int added = 0;
+  for (size_t r = 0; r < minima.size(); ++r)
+    if (minima[r] && !forced_[r]) {
+      forced_[r] = true;
+      ++added;
+    }
+  return added;
+}
+
+std::vector<bool> CollisionFamily::NearMinima() const {
+  const int np = num_pairs(), n = static_cast<int>(samples_.size());
+  std::vector<bool> keep(samples_.size() * np, false);
+  for (int p = 0; p < np; ++p)
+    for (int i = 0; i < n; ++i) {
+      const double d = last_d_(i, p);
+      if (d >= margin_m_ + kCollisionScreen) continue;
+      if ((i > 0 && last_d_(i - 1, p) <= d) || (i + 1 < n && last_d_(i + 1, p) < d)) continue;
+      for (int k = std::max(0, i - kCollisionMinimumSpread); k <= std::min(n - 1, i + kCollisionMinimumSpread); ++k)
+        keep[static_cast<size_t>(k) * np + p] = true;
+    }
+  return keep;
+}
+
 void CollisionFamily::Screen(const std::vector<double>& x) {
   const int np = num_pairs();
+  const std::vector<bool> minima = NearMinima();
   active_.clear();
   for (size_t i = 0; i < samples_.size(); ++i) {
     Sample& s = *samples_[i];
     s.rows.clear();
     for (int p = 0; p < np; ++p)
-      if (last_d_(static_cast<int>(i), p) < margin_m_ + kCollisionScreen || lambda_[i * np + p] > 0.0) s.rows.push_back(p);
+      if (minima[i * np + p] || lambda_[i * np + p] > 0.0 || forced_[i * np + p]) s.rows.push_back(p);
     s.d.assign(s.rows.size(), kCollisionQueryRadius);
     s.grad = Eigen::MatrixXd::Zero(static_cast<int>(s.rows.size()), static_cast<int>(s.params.vars.size()));
     if (!s.rows.empty()) active_.push_back(static_cast<int>(i));

@@ -34,6 +34,10 @@ namespace odori::fit_internal {
 inline constexpr double kCollisionQueryRadius = 0.06;  // distances beyond are not computed [m]
 inline constexpr double kCollisionScreen = 0.03;       // rows for pairs within margin + this [m]
 inline constexpr double kCollisionScale = 0.01;        // normalization of g [m]
+// Rows sit at each near pair's local minima of distance over time and this
+// many samples either side: the samples between follow the smooth spline,
+// and any that still breaks its target gains a multiplier, hence a row.
+inline constexpr int kCollisionMinimumSpread = 2;
 
 class CollisionFamily {
  public:
@@ -61,8 +65,13 @@ class CollisionFamily {
   // Largest g from the last MeasureAll, nothing updated.
   double MaxViolation() const;
 
-  // Rows of the next inner problem: near pairs and those with a
-  // multiplier, evaluated at x.
+  // Marks the near minima of the last MeasureAll as rows of every later inner
+  // problem (a rejected round stepped into pairs its screen left out);
+  // returns how many were not marked before.
+  int ForceNear();
+
+  // Rows of the next inner problem: near pairs, those with a multiplier and
+  // the forced ones, evaluated at x.
   void Screen(const std::vector<double>& x);
   // Distances of the rows' samples at x, and their gradients when
   // `gradients` (the evaluation callback: candidate points need no Jacobian).
@@ -78,6 +87,9 @@ class CollisionFamily {
   struct Sample;
 
  private:
+  // Per (sample, pair): within kCollisionMinimumSpread samples of a local
+  // minimum over time of a near pair's distance, at the last MeasureAll.
+  std::vector<bool> NearMinima() const;
   Eigen::VectorXd PoseAt(const std::vector<double>& x, const SampleWeight& w) const;
 
   const ProblemLayout& layout_;
@@ -89,6 +101,7 @@ class CollisionFamily {
   std::vector<std::unique_ptr<Sample>> samples_;            // samples with unknowns
   Eigen::MatrixXd last_d_;                                  // samples x pairs
   std::vector<double> lambda_;                              // samples x pairs
+  std::vector<bool> forced_;                                // samples x pairs
   std::vector<int> active_;                                 // samples with rows
   std::vector<std::unique_ptr<ceres::CostFunction>> costs_;
   std::vector<std::vector<int>> cost_vars_;

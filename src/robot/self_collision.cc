@@ -149,7 +149,7 @@ std::unique_ptr<SelfCollision> SelfCollision::Clone() const {
   return std::unique_ptr<SelfCollision>(new SelfCollision(robot_, model_, pairs_, levers_, query_radius_m_));
 }
 
-void SelfCollision::Pose(const Eigen::VectorXd& q) {
+void SelfCollision::Pose(const Eigen::VectorXd& q, bool jacobians) {
   const int n = robot_.num_joints();
   if (q.size() != n)
     throw std::invalid_argument(robot_.path() + ": SelfCollision: q has " + std::to_string(q.size()) +
@@ -159,16 +159,18 @@ void SelfCollision::Pose(const Eigen::VectorXd& q) {
   const auto& joints = robot_.joints();
   for (int i = 0; i < n; ++i) data_->qpos[joints[i].qpos_adr] = q[i];
   mj_kinematics(m, data_);
-  mj_comPos(m, data_);  // cdof and subtree_com, which mj_jac reads
+  if (jacobians) mj_comPos(m, data_);  // cdof and subtree_com, which mj_jac reads
 }
 
-std::vector<PairDistance> SelfCollision::Near(const Eigen::VectorXd& q, bool gradients) {
-  Pose(q);
+std::vector<PairDistance> SelfCollision::Near(const Eigen::VectorXd& q, bool gradients, const std::vector<int>* only) {
+  Pose(q, gradients);
   const mjModel* m = model_.get();
   std::vector<PairDistance> out;
   std::vector<mjtNum> jac1(3 * m->nv), jac2(3 * m->nv);
   const auto& joints = robot_.joints();
-  for (size_t p = 0; p < pairs_.size(); ++p) {
+  const size_t count = only ? only->size() : pairs_.size();
+  for (size_t i = 0; i < count; ++i) {
+    const size_t p = only ? static_cast<size_t>((*only)[i]) : i;
     const int g1 = pairs_[p].geom1, g2 = pairs_[p].geom2;
     // bounding spheres first: most pairs are far apart
     mjtNum between[3];

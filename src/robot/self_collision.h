@@ -67,9 +67,10 @@ class SelfCollision {
   // Pairs closer than query_radius_m() at joint angles q (robot joint order;
   // model joints not in robot.joints() at qpos0), one entry per pair: the
   // smallest distance of its contacts, in pair order. With `gradients`, each
-  // entry carries d distance / dq. @throws std::invalid_argument for a q of
+  // entry carries d distance / dq. With `only` (ascending pair indices),
+  // just those pairs are looked at. @throws std::invalid_argument for a q of
   // the wrong size.
-  std::vector<PairDistance> Near(const Eigen::VectorXd& q, bool gradients);
+  std::vector<PairDistance> Near(const Eigen::VectorXd& q, bool gradients, const std::vector<int>* only = nullptr);
 
   // Every pair's distance, capped at query_radius_m() for the pairs farther
   // than that (the certificate's view), in pair order.
@@ -87,7 +88,7 @@ class SelfCollision {
  private:
   SelfCollision(const RobotModel& robot, std::shared_ptr<const mjModel> model,
                 std::vector<CollisionPair> pairs, Eigen::MatrixXd levers, double query_radius_m);
-  void Pose(const Eigen::VectorXd& q);
+  void Pose(const Eigen::VectorXd& q, bool jacobians);
 
   const RobotModel& robot_;
   std::shared_ptr<const mjModel> model_;  // kinematics copy, shared by clones
