@@ -4,8 +4,8 @@
 // clips. Counters: RMS error, min self-distance along the fit, rounds.
 //
 // Run from the repository root (clips are read as ../shared/mocap/...):
-//   build/bench/collision_bench --benchmark_counters_tabular=true \
-//     --benchmark_enable_random_interleaving=true --benchmark_repetitions=3
+//   build/bench/collision_bench --benchmark_counters_tabular=true
+// (wall time: the fit's second thread works in the evaluation callback)
 #include <algorithm>
 #include <map>
 #include <optional>
@@ -54,12 +54,14 @@ void BM_Fit(benchmark::State& state, const std::string& path, double duration_s,
 constexpr char kLead[] = "../shared/mocap/cmu_60_12_salsa_lead.bvh";
 constexpr char kFollow[] = "../shared/mocap/cmu_61_12_salsa_follow.bvh";
 
-BENCHMARK_CAPTURE(BM_Fit, lead_4s_off, kLead, 4.0, std::nullopt)->Unit(benchmark::kSecond)->Iterations(1);
-BENCHMARK_CAPTURE(BM_Fit, lead_4s_collision, kLead, 4.0, 0.01)->Unit(benchmark::kSecond)->Iterations(1);
-BENCHMARK_CAPTURE(BM_Fit, follow_4s_off, kFollow, 4.0, std::nullopt)->Unit(benchmark::kSecond)->Iterations(1);
-BENCHMARK_CAPTURE(BM_Fit, follow_4s_collision, kFollow, 4.0, 0.01)->Unit(benchmark::kSecond)->Iterations(1);
-BENCHMARK_CAPTURE(BM_Fit, lead_14s_off, kLead, 14.2, std::nullopt)->Unit(benchmark::kSecond)->Iterations(1);
-BENCHMARK_CAPTURE(BM_Fit, lead_14s_collision, kLead, 14.2, 0.01)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_Fit, lead_4s_off, kLead, 4.0, std::nullopt)->Unit(benchmark::kSecond)->Iterations(1)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK_CAPTURE(BM_Fit, lead_4s_collision, kLead, 4.0, 0.01)->Unit(benchmark::kSecond)->Iterations(1)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK_CAPTURE(BM_Fit, follow_4s_off, kFollow, 4.0, std::nullopt)->Unit(benchmark::kSecond)->Iterations(1)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK_CAPTURE(BM_Fit, follow_4s_collision, kFollow, 4.0, 0.01)->Unit(benchmark::kSecond)->Iterations(1)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK_CAPTURE(BM_Fit, lead_14s_off, kLead, 14.2, std::nullopt)->Unit(benchmark::kSecond)->Iterations(1)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK_CAPTURE(BM_Fit, lead_14s_collision, kLead, 14.2, 0.01)->Unit(benchmark::kSecond)->Iterations(1)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK_CAPTURE(BM_Fit, follow_14s_off, kFollow, 14.2, std::nullopt)->Unit(benchmark::kSecond)->Iterations(1)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK_CAPTURE(BM_Fit, follow_14s_collision, kFollow, 14.2, 0.01)->Unit(benchmark::kSecond)->Iterations(1)->MeasureProcessCPUTime()->UseRealTime();
 
 }  // namespace
 }  // namespace odori

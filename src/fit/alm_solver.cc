@@ -881,7 +881,7 @@ class AlmProblem : public ceres::EvaluationCallback {
   }
 
   // One Ceres solve of the current augmented Lagrangian (every limit is in
-  // the residuals; with self-collision the angle bounds are also its box), then the
+  // the residuals; with collision rows the angle bounds are also its box), then the
   // first-order optimality check: the gradient must vanish, but for the
   // components that push an unknown on its bound outwards.
   int SolveInner(std::vector<double>* x, std::string* message) {
@@ -895,13 +895,13 @@ class AlmProblem : public ceres::EvaluationCallback {
       problem.AddParameterBlock(&(*x)[v], 1);
       blocks.push_back(&(*x)[v]);
     }
-    // With self-collision, the angle bounds are also the solve's box (the
-    // residuals then only hold the inset): as penalties alone, the collision
-    // rows pushed the chest 3% of its range past a bound on the 14 s salsa,
-    // and 30 rounds stalled there (certified in 8 with the box). Without it,
-    // penalties only: Ceres 2.1's projected steps stop 9e-5 short of a
-    // bounded least-squares optimum (AlmFitTest.BoundedProblem...).
-    if (collision_)
+    // With self-collision rows, the angle bounds are also the solve's box
+    // (the residuals then only hold the inset): as penalties alone, the
+    // collision rows pushed the chest 3% of its range past a bound on the
+    // 14 s salsa, and 30 rounds stalled there (certified in 8 with the box).
+    // Without such rows, penalties only: Ceres 2.1's projected steps stop
+    // 9e-5 short of a bounded least-squares optimum (AlmFitTest.BoundedProblem...).
+    if (collision_ && !collision_->costs().empty())
       for (int v : bound_vars_) {
         problem.SetParameterLowerBound(&(*x)[v], 0, lower_[v]);
         problem.SetParameterUpperBound(&(*x)[v], 0, upper_[v]);
@@ -1029,6 +1029,15 @@ class AlmProblem : public ceres::EvaluationCallback {
       // stalled (no progress twice): the trust region is stuck at a kink of
       // the penalty; switch the step acceptance and relax the penalty
       stalled_ = max_g > close && max_g >= kStallRatio * previous ? stalled_ + 1 : 0;
+      // stuck where every peak is already within its limit (the targets sit
+      // inside them): done, rather than relaxing the penalty away from a
+      // feasible point (14 s salsa lead with collision: velocity 5.5e-5 past
+      // its target, under its limit, and the relaxed rounds cost 8 more)
+      if (stalled_ >= 1 && worst.empty() && collision_worst_.empty() && collision_met &&
+          complementarity_ <= kStopComplementarity) {
+        out.converged = true;
+        break;
+      }
       if (stalled_ >= 2) {
         nonmonotonic_ = !nonmonotonic_;
         mu_ = std::max(kMuStart, mu_ * kStallMuFactor);

@@ -36,7 +36,9 @@ double BetweenBound(const CubicSpline& spline, const std::vector<int>& robot_ind
   if (bound >= 0.0 || b - a <= kFinestBisection) return bound;
   const double m = 0.5 * (a + b);
   for (int j = 0; j < spline.num_joints(); ++j) q[robot_index[j]] = spline.Value(j, m);
-  const double dm = collision.Distances(q)[p];
+  const std::vector<int> only{p};
+  const std::vector<PairDistance> near = collision.Near(q, false, &only);
+  const double dm = near.empty() ? collision.query_radius_m() : std::min(near.front().distance_m, collision.query_radius_m());
   return std::min(BetweenBound(spline, robot_index, collision, p, lipschitz, a, m, da, dm, q),
                   BetweenBound(spline, robot_index, collision, p, lipschitz, m, b, dm, db, q));
 }
@@ -44,15 +46,24 @@ double BetweenBound(const CubicSpline& spline, const std::vector<int>& robot_ind
 // The self-collision check of `cert` at the samples q (rows, robot order).
 void CertifyCollision(const CubicSpline& spline, const RobotModel& robot, const std::vector<int>& robot_index,
                       const std::vector<SampleWeight>& weights, const Eigen::MatrixXd& robot_q,
-                      const LimitOptions& limits, double rate_hz, Certificate* cert) {
+                      const LimitOptions& limits, double rate_hz, const std::string& moved_joint, Certificate* cert) {
   CollisionCheck& cc = cert->collision;
   cc.enabled = limits.collision_margin_m.has_value();
   cc.margin_m = limits.collision_margin_m.value_or(0.0);
   SelfCollision collision(robot, kCertificateQueryRadius);
   const int np = static_cast<int>(collision.pairs().size());
   const int ns = static_cast<int>(robot_q.rows());
-  Eigen::MatrixXd d(ns, np);
-  for (int n = 0; n < ns; ++n) d.row(n) = collision.Distances(robot_q.row(n).transpose()).transpose();
+  // the pairs to check: all, or those the moved joint turns one body of relative to the other
+  std::vector<int> checked;
+  const int moved = moved_joint.empty() ? -1 : robot.JointIndex(moved_joint);
+  if (!moved_joint.empty() && moved < 0)
+    throw std::invalid_argument("certificate: moved joint " + moved_joint + " is not in the model " + robot.path());
+  for (int p = 0; p < np; ++p)
+    if (moved < 0 || collision.levers()(p, moved) != 0.0) checked.push_back(p);
+  Eigen::MatrixXd d = Eigen::MatrixXd::Constant(ns, np, kCertificateQueryRadius);
+  for (int n = 0; n < ns; ++n)
+    for (const PairDistance& pd : collision.Near(robot_q.row(n).transpose(), false, &checked))
+      d(n, pd.pair) = std::min(pd.distance_m, kCertificateQueryRadius);
   // per span, sum_j lever_j max|q̇_j| for every pair (the Lipschitz constant of d)
   Eigen::MatrixXd speed = Eigen::MatrixXd::Zero(spline.num_spans(), robot.num_joints());
   for (int k = 0; k < spline.num_spans(); ++k)
@@ -106,7 +117,7 @@ void CertifyCollision(const CubicSpline& spline, const RobotModel& robot, const 
 }  // namespace
 
 Certificate CertifySpline(const CubicSpline& spline, const RobotModel& robot, InverseDynamics& dynamics,
-                          const LimitOptions& limits, double rate_hz, bool collision) {
+                          const LimitOptions& limits, double rate_hz, bool collision, const std::string& moved_joint) {
   Certificate cert;
   const int nj = spline.num_joints();
   std::vector<int> robot_index(nj);
@@ -177,7 +188,7 @@ Certificate CertifySpline(const CubicSpline& spline, const RobotModel& robot, In
     }
   }
   for (int j = 0; j < nj; ++j) Finish(cert.joints[j].joint, "torque", &cert.joints[j].torque, &cert);
-  if (collision) CertifyCollision(spline, robot, robot_index, weights, robot_q, limits, rate_hz, &cert);
+  if (collision) CertifyCollision(spline, robot, robot_index, weights, robot_q, limits, rate_hz, moved_joint, &cert);
   return cert;
 }
 

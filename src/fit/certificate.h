@@ -89,8 +89,11 @@ struct Certificate {
 // (std::invalid_argument naming the joint).
 // With collision = false the self-collision check is skipped (collision
 // stays empty, enabled = false): refinement's many span certificates when
-// the limit is off.
+// the limit is off. With a `moved_joint`, only the pairs whose distance
+// that joint changes are checked: refinement's blend, which compares the
+// certificates before and after moving that one joint's control points.
 Certificate CertifySpline(const CubicSpline& spline, const RobotModel& robot, InverseDynamics& dynamics,
-                          const LimitOptions& limits, double rate_hz = 200.0, bool collision = true);
+                          const LimitOptions& limits, double rate_hz = 200.0, bool collision = true,
+                          const std::string& moved_joint = "");
 
 }  // namespace odori

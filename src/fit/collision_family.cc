@@ -14,8 +14,10 @@ struct CollisionFamily::Sample {
   SpanParams params;         // joints with unknowns in the span
   std::vector<int> columns;  // robot index of params.joints
   std::vector<int> rows;     // the pair of each screened row
-  std::vector<double> d;     // per row, at the current point [m]
+  std::vector<double> d;     // per row, at the current point [m] (a lower bound where the row is inactive)
   Eigen::MatrixXd grad;      // rows x params.vars, dd/dx at the current point [m/rad]
+  Eigen::VectorXd q_exact;   // the pose of the last exact distances (empty: none since Screen)
+  std::vector<double> d_exact;
 };
 
 namespace {
@@ -125,22 +127,62 @@ double CollisionFamily::Measure(bool update, double* complementarity, std::map<i
 }
 
 void CollisionFamily::Prepare(const std::vector<double>& x, bool gradients) {
+  const int np = num_pairs();
+  const Eigen::MatrixXd& levers = collision_.front()->levers();
   ParallelFor(static_cast<int>(active_.size()), static_cast<int>(collision_.size()), [&](int t, int i) {
     Sample& s = *samples_[active_[i]];
-    const std::vector<PairDistance> near = collision_[t]->Near(PoseAt(x, s.weight), gradients, &s.rows);
+    const Eigen::VectorXd q = PoseAt(x, s.weight);
     // both lists are in pair order
-    size_t k = 0;
-    for (size_t r = 0; r < s.rows.size(); ++r) {
-      while (k < near.size() && near[k].pair < s.rows[r]) ++k;
-      const bool found = k < near.size() && near[k].pair == s.rows[r];
-      s.d[r] = found ? near[k].distance_m : kCollisionQueryRadius;
-      if (!gradients) continue;
-      s.grad.row(static_cast<int>(r)).setZero();
-      if (!found) continue;
+    auto match = [](const std::vector<PairDistance>& near, const std::vector<int>& pairs) {
+      std::vector<const PairDistance*> found(pairs.size(), nullptr);
+      for (size_t r = 0, k = 0; r < pairs.size(); ++r) {
+        while (k < near.size() && near[k].pair < pairs[r]) ++k;
+        if (k < near.size() && near[k].pair == pairs[r]) found[r] = &near[k];
+      }
+      return found;
+    };
+    auto row_lambda = [&](size_t r) { return lambda_[static_cast<size_t>(active_[i]) * np + s.rows[r]]; };
+    // Every row provably inactive (residual and Jacobian exactly 0): the
+    // distance moves by at most sum_j lever_j |Δq_j| from the last exact one,
+    // so no pose is needed. Late in an inner solve the steps are small and
+    // most samples are skipped this way.
+    if (s.q_exact.size() == q.size()) {
+      const Eigen::VectorXd dq = (q - s.q_exact).cwiseAbs();
+      bool inactive = true;
+      for (size_t r = 0; r < s.rows.size() && inactive; ++r) {
+        const double bound = s.d_exact[r] - levers.row(s.rows[r]).dot(dq);
+        inactive = (target_m_ - bound) / kCollisionScale + row_lambda(r) / *mu_ <= 0.0;
+        s.d[r] = bound;
+      }
+      if (inactive) {
+        if (gradients) s.grad.setZero();
+        return;
+      }
+    }
+    const std::vector<PairDistance> near = collision_[t]->Near(q, false, &s.rows);
+    const std::vector<const PairDistance*> at = match(near, s.rows);
+    for (size_t r = 0; r < s.rows.size(); ++r) s.d[r] = at[r] ? at[r]->distance_m : kCollisionQueryRadius;
+    s.q_exact = q;
+    s.d_exact = s.d;
+    if (!gradients) return;
+    // gradients only for the rows whose residual is active (the others' are zero)
+    s.grad.setZero();
+    std::vector<int> active_rows, active_pairs;
+    for (size_t r = 0; r < s.rows.size(); ++r)
+      if ((target_m_ - s.d[r]) / kCollisionScale + row_lambda(r) / *mu_ > 0.0 && at[r]) {
+        active_rows.push_back(static_cast<int>(r));
+        active_pairs.push_back(s.rows[r]);
+      }
+    if (active_rows.empty()) return;
+    const std::vector<PairDistance> with_gradients = collision_[t]->Near(q, true, &active_pairs);
+    const std::vector<const PairDistance*> grad_at = match(with_gradients, active_pairs);
+    for (size_t a = 0; a < active_rows.size(); ++a) {
+      if (!grad_at[a]) continue;
+      const int r = active_rows[a];
       for (size_t jj = 0; jj < s.params.joints.size(); ++jj) {
-        const double dq = near[k].gradient[s.columns[jj]];
+        const double dq = grad_at[a]->gradient[s.columns[jj]];
         for (int c = 0; c < 4; ++c)
-          if (s.params.slot[jj][c] >= 0) s.grad(static_cast<int>(r), s.params.slot[jj][c]) += dq * s.weight.value[c];
+          if (s.params.slot[jj][c] >= 0) s.grad(r, s.params.slot[jj][c]) += dq * s.weight.value[c];
       }
     }
   });
@@ -185,6 +227,7 @@ void CollisionFamily::Screen(const std::vector<double>& x) {
     for (int p = 0; p < np; ++p)
       if (minima[i * np + p] || lambda_[i * np + p] > 0.0 || forced_[i * np + p]) s.rows.push_back(p);
     s.d.assign(s.rows.size(), kCollisionQueryRadius);
+    s.q_exact.resize(0);
     s.grad = Eigen::MatrixXd::Zero(static_cast<int>(s.rows.size()), static_cast<int>(s.params.vars.size()));
     if (!s.rows.empty()) active_.push_back(static_cast<int>(i));
   }

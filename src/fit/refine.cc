@@ -101,13 +101,15 @@ std::string BrokenLimits(const Certificate& before, const Certificate& after) {
 
 // The certificate of spans first_span..last_span of `spline` alone, every
 // joint: a spline of just their control points, whose 200 Hz torque grid is
-// the whole spline's where the span boundaries fall on it.
+// the whole spline's where the span boundaries fall on it; self-collision
+// only for the pairs `moved_joint` moves (the blend moves one joint at a time).
 Certificate SpanCertificate(const CubicSpline& spline, int first_span, int last_span, const RobotModel& robot,
-                            InverseDynamics& dynamics, const LimitOptions& limits, double rate_hz) {
+                            InverseDynamics& dynamics, const LimitOptions& limits, double rate_hz,
+                            const std::string& moved_joint) {
   const CubicSpline part(spline.t0_s() + first_span * spline.knot_period_s(), spline.knot_period_s(),
                          spline.joint_names(), spline.control_points().middleRows(first_span, last_span - first_span + 4));
   // the collision check only when it is a limit: the blend certifies pieces thousands of times
-  return CertifySpline(part, robot, dynamics, limits, rate_hz, limits.collision_margin_m.has_value());
+  return CertifySpline(part, robot, dynamics, limits, rate_hz, limits.collision_margin_m.has_value(), moved_joint);
 }
 
 bool OnGrid(double samples) { return std::abs(samples - std::round(samples)) < 1e-9 * std::max(1.0, samples); }
@@ -153,7 +155,8 @@ CubicSpline BlendPieces(const CubicSpline& base, const CubicSpline& refit, const
       // the sub-spline's torque grid must be the whole one's: start on it
       while (first_span > 0 && !OnGrid(first_span * base.knot_period_s() * rate_hz)) --first_span;
       const int last_span = std::min(base.num_spans() - 1, piece.last_control_point);
-      const Certificate before = SpanCertificate(blend, first_span, last_span, robot, dynamics, limits, rate_hz);
+      const Certificate before =
+          SpanCertificate(blend, first_span, last_span, robot, dynamics, limits, rate_hz, piece.joint);
       const auto from = base.control_points().block(piece.first_control_point, j, piece.free_control_points, 1);
       const auto to = refit.control_points().block(piece.first_control_point, j, piece.free_control_points, 1);
       // this piece of the blend at step alpha, kept if it keeps the limits
@@ -161,7 +164,8 @@ CubicSpline BlendPieces(const CubicSpline& base, const CubicSpline& refit, const
       auto try_step = [&](double alpha) {
         const Eigen::VectorXd held = points;
         points = from + alpha * (to - from);
-        if (BrokenLimits(before, SpanCertificate(blend, first_span, last_span, robot, dynamics, limits, rate_hz))
+        if (BrokenLimits(before,
+                         SpanCertificate(blend, first_span, last_span, robot, dynamics, limits, rate_hz, piece.joint))
                 .empty())
           return true;
         points = held;

@@ -155,6 +155,14 @@ void SelfCollision::Pose(const Eigen::VectorXd& q, bool jacobians) {
     throw std::invalid_argument(robot_.path() + ": SelfCollision: q has " + std::to_string(q.size()) +
                                 " entries, the model has " + std::to_string(n) + " joints");
   const mjModel* m = model_.get();
+  // the same pose again (distances, then gradients of the active rows): reuse it
+  if (posed_q_.size() == n && posed_q_ == q) {
+    if (jacobians && !posed_for_jacobians_) mj_comPos(m, data_);
+    posed_for_jacobians_ |= jacobians;
+    return;
+  }
+  posed_q_ = q;
+  posed_for_jacobians_ = jacobians;
   mju_copy(data_->qpos, m->qpos0, m->nq);
   const auto& joints = robot_.joints();
   for (int i = 0; i < n; ++i) data_->qpos[joints[i].qpos_adr] = q[i];

@@ -96,6 +96,8 @@ class SelfCollision {
   Eigen::MatrixXd levers_;
   double query_radius_m_;
   mjData* data_;
+  Eigen::VectorXd posed_q_;           // the q data_ holds (empty: none yet)
+  bool posed_for_jacobians_ = false;  // mj_comPos done for it
 };
 
 }  // namespace odori
