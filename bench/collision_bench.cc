@@ -1,7 +1,8 @@
 // The self-collision limit's cost (issue 13): the level-0 alm fit at every
 // default limit (angle, velocity 1.0, torque 1.0) with the collision margin at
-// 1 cm against off, side by side in one run, on windows of the CMU salsa
-// clips. Counters: RMS error, min self-distance along the fit, rounds.
+// 1 cm against off, side by side in one run, on the five clips of
+// ../shared/mocap as their experiments cut them (and the salsa lead's first
+// 4 s). Counters: RMS error, min self-distance along the fit, rounds.
 //
 // Run from the repository root (clips are read as ../shared/mocap/...):
 //   build/bench/collision_bench --benchmark_counters_tabular=true
@@ -9,6 +10,7 @@
 #include <algorithm>
 #include <map>
 #include <optional>
+#include <tuple>
 #include <string>
 
 #include <benchmark/benchmark.h>
@@ -23,19 +25,22 @@ namespace {
 
 using bench::Robot;
 
-// The first `duration_s` of the clip (trim 0.05 s), cached per window.
-const JointTrajectory& Clip(const std::string& path, double duration_s) {
-  static std::map<std::pair<std::string, double>, JointTrajectory> cache;
-  const auto key = std::make_pair(path, duration_s);
+// `duration_s` of the clip from `trim_start_s` (the whole clip when longer),
+// as the pipeline cuts it; cached per window.
+const JointTrajectory& Clip(const std::string& path, double trim_start_s, double duration_s) {
+  static std::map<std::tuple<std::string, double, double>, JointTrajectory> cache;
+  const auto key = std::make_tuple(path, trim_start_s, duration_s);
   if (auto it = cache.find(key); it != cache.end()) return it->second;
-  JointTrajectory ref = bench::RetargetedClip(path);
+  JointTrajectory ref = bench::RetargetedClip(path, trim_start_s);
   const int keep = std::min(ref.num_samples(), static_cast<int>(duration_s * ref.rate_hz) + 1);
   ref.angles = Eigen::MatrixXd(ref.angles.topRows(keep));
+  ShiftTurnsIntoRange(Robot().joints(), &ref);
   return cache.emplace(key, std::move(ref)).first->second;
 }
 
-void BM_Fit(benchmark::State& state, const std::string& path, double duration_s, std::optional<double> margin) {
-  const JointTrajectory& ref = Clip(path, duration_s);
+void BM_Fit(benchmark::State& state, const std::string& path, double trim_start_s, double duration_s,
+            std::optional<double> margin) {
+  const JointTrajectory& ref = Clip(path, trim_start_s, duration_s);
   FitOptions options;  // every default limit
   options.limits.collision_margin_m = margin;
   MujocoInverseDynamics dynamics(Robot(), 0.001);  // as the pipeline: the replay's 1 ms step
@@ -53,15 +58,23 @@ void BM_Fit(benchmark::State& state, const std::string& path, double duration_s,
 
 constexpr char kLead[] = "../shared/mocap/cmu_60_12_salsa_lead.bvh";
 constexpr char kFollow[] = "../shared/mocap/cmu_61_12_salsa_follow.bvh";
+constexpr char kByebye[] = "../shared/mocap/bandai1_byebye_happy_001.bvh";
+constexpr char kRaiseHands[] = "../shared/mocap/bandai2_raise-up-both-hands_active_001.bvh";
+constexpr char kDance[] = "../shared/mocap/bandai1_dance-short_normal_001.bvh";
 
-BENCHMARK_CAPTURE(BM_Fit, lead_4s_off, kLead, 4.0, std::nullopt)->Unit(benchmark::kSecond)->Iterations(1)->MeasureProcessCPUTime()->UseRealTime();
-BENCHMARK_CAPTURE(BM_Fit, lead_4s_collision, kLead, 4.0, 0.01)->Unit(benchmark::kSecond)->Iterations(1)->MeasureProcessCPUTime()->UseRealTime();
-BENCHMARK_CAPTURE(BM_Fit, follow_4s_off, kFollow, 4.0, std::nullopt)->Unit(benchmark::kSecond)->Iterations(1)->MeasureProcessCPUTime()->UseRealTime();
-BENCHMARK_CAPTURE(BM_Fit, follow_4s_collision, kFollow, 4.0, 0.01)->Unit(benchmark::kSecond)->Iterations(1)->MeasureProcessCPUTime()->UseRealTime();
-BENCHMARK_CAPTURE(BM_Fit, lead_14s_off, kLead, 14.2, std::nullopt)->Unit(benchmark::kSecond)->Iterations(1)->MeasureProcessCPUTime()->UseRealTime();
-BENCHMARK_CAPTURE(BM_Fit, lead_14s_collision, kLead, 14.2, 0.01)->Unit(benchmark::kSecond)->Iterations(1)->MeasureProcessCPUTime()->UseRealTime();
-BENCHMARK_CAPTURE(BM_Fit, follow_14s_off, kFollow, 14.2, std::nullopt)->Unit(benchmark::kSecond)->Iterations(1)->MeasureProcessCPUTime()->UseRealTime();
-BENCHMARK_CAPTURE(BM_Fit, follow_14s_collision, kFollow, 14.2, 0.01)->Unit(benchmark::kSecond)->Iterations(1)->MeasureProcessCPUTime()->UseRealTime();
+// each clip as its experiment cuts it, off against a 1 cm margin, side by side
+#define ODORI_CLIP_PAIR(name, path, trim, duration)                                                       \
+  BENCHMARK_CAPTURE(BM_Fit, name##_off, path, trim, duration, std::nullopt)                             \
+      ->Unit(benchmark::kSecond)->Iterations(1)->MeasureProcessCPUTime()->UseRealTime();                  \
+  BENCHMARK_CAPTURE(BM_Fit, name##_collision, path, trim, duration, 0.01)                               \
+      ->Unit(benchmark::kSecond)->Iterations(1)->MeasureProcessCPUTime()->UseRealTime()
+
+ODORI_CLIP_PAIR(lead_4s, kLead, 0.05, 4.0);
+ODORI_CLIP_PAIR(salsa_lead_14s, kLead, 0.05, 1e9);
+ODORI_CLIP_PAIR(salsa_follow_14s, kFollow, 0.05, 1e9);
+ODORI_CLIP_PAIR(byebye_7s, kByebye, 0.0, 1e9);
+ODORI_CLIP_PAIR(raise_hands, kRaiseHands, 0.0, 1e9);
+ODORI_CLIP_PAIR(dance_9_29s, kDance, 9.0, 20.0);
 
 }  // namespace
 }  // namespace odori

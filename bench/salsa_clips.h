@@ -15,14 +15,15 @@ inline const RobotModel& Robot() {
   return *robot;
 }
 
-// The clip at `path` retargeted at 200 Hz, trim 0.05 s (the CMU lead-in
-// frames, mocap README); cached per path.
-inline const JointTrajectory& RetargetedClip(const std::string& path) {
-  static std::map<std::string, JointTrajectory> cache;
-  if (auto it = cache.find(path); it != cache.end()) return it->second;
+// The clip at `path` retargeted at 200 Hz from `trim_start_s` (default
+// 0.05 s: the CMU lead-in frames, mocap README); cached per path and trim.
+inline const JointTrajectory& RetargetedClip(const std::string& path, double trim_start_s = 0.05) {
+  static std::map<std::pair<std::string, double>, JointTrajectory> cache;
+  const auto key = std::make_pair(path, trim_start_s);
+  if (auto it = cache.find(key); it != cache.end()) return it->second;
   RetargetOptions options;
-  options.trim_start_s = 0.05;
-  return cache.emplace(path, RetargetFile(path, Robot(), options).trajectory).first->second;
+  options.trim_start_s = trim_start_s;
+  return cache.emplace(key, RetargetFile(path, Robot(), options).trajectory).first->second;
 }
 
 }  // namespace odori::bench

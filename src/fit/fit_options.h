@@ -47,9 +47,10 @@ struct LimitOptions {
   // threshold; nullopt = no cap (the thesis's effort-only force limit).
   std::optional<double> servo_error_fraction;
   // self-collision: every pair MuJoCo can collide keeps a signed distance >=
-  // margin at every 200 Hz sample [m]; nullopt = no collision limit. Off by
-  // default until the fit converges with it on every clip (see README).
-  std::optional<double> collision_margin_m;
+  // margin at every 200 Hz sample [m]; nullopt = no collision limit. 1 cm by
+  // default: the replay stops at any contact of two links (issue 13), and
+  // the thesis solver, which has no such limit, reports it as not met.
+  std::optional<double> collision_margin_m = 0.01;
 };
 // The largest collision margin: the fit computes distances up to 6 cm and
 // screens rows up to 3 cm beyond the margin.

@@ -7,6 +7,6 @@ odori_add_test(experiment_config_test
 if(TARGET odori_experiment)
   odori_add_test(experiment_test
     SOURCES spline_json_test.cc result_files_test.cc summary_test.cc plots_test.cc pipeline_test.cc
-      servo_torque_caps_test.cc human_skeleton_test.cc
+      servo_torque_caps_test.cc human_skeleton_test.cc demo_collision_test.cc
     LIBS odori::experiment)
 endif()

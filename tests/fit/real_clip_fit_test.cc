@@ -112,6 +112,9 @@ TEST(RealClipFitTest, BothRefinementLevelsLowerTheSalsaErrorWithTorqueLimits) {
   MujocoInverseDynamics dyn(Hrp2());
   FitOptions options;
   options.limits.velocity_scale = 0.8;
+  // the torque blend alone (collision_fit_test covers refinement with the
+  // collision limit; with it, level 2 lowers this clip's RMS by 1%, not 3%)
+  options.limits.collision_margin_m.reset();
   const FitResult base = FitTrajectory(SalsaLead(), nullptr, Hrp2(), dyn, options);
   ExpectConvergedAndCertified(base, options);
   const RefineResult refined = Refine(SalsaLead(), nullptr, Hrp2(), dyn, options, RefineOptions(), base);
