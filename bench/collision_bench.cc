@@ -8,6 +8,7 @@
 //   build/bench/collision_bench --benchmark_counters_tabular=true
 // (wall time: the fit's second thread works in the evaluation callback)
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <optional>
 #include <tuple>
@@ -32,7 +33,7 @@ const JointTrajectory& Clip(const std::string& path, double trim_start_s, double
   const auto key = std::make_tuple(path, trim_start_s, duration_s);
   if (auto it = cache.find(key); it != cache.end()) return it->second;
   JointTrajectory ref = bench::RetargetedClip(path, trim_start_s);
-  const int keep = std::min(ref.num_samples(), static_cast<int>(duration_s * ref.rate_hz) + 1);
+  const int keep = static_cast<int>(std::min<double>(ref.num_samples(), std::floor(duration_s * ref.rate_hz) + 1));
   ref.angles = Eigen::MatrixXd(ref.angles.topRows(keep));
   ShiftTurnsIntoRange(Robot().joints(), &ref);
   return cache.emplace(key, std::move(ref)).first->second;

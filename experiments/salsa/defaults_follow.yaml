@@ -3,7 +3,12 @@
 # frames ramp in from an unrelated pose, so the lead-in is trimmed).
 name: salsa_defaults_follow
 description: >-
-  TO BE MEASURED
+  Every default limit (angle 5 deg buffer, velocity 1.0x exact, torque 0.9x at every sample,
+  self-collision 1 cm at every sample) with two refinement levels on the whole salsa follow clip.
+  Expected pass, measured on the full clip (odori run --no-render, 2026-12-17): every limit
+  certified, the closest pair chest|LARM_forearm at 10.0 mm (7.88 s), RMS 0.1337 rad (level 0,
+  9 rounds) -> 0.1240 -> 0.1189, and the replay completes with no contact, every joint at most
+  0.44 of its stop threshold (RARM_JOINT2). CI's --quick run is the first 3 s.
 expect: pass
 motion:
   source: ../../../shared/mocap/cmu_61_12_salsa_follow.bvh

@@ -6,13 +6,13 @@ description: >-
   acceleration 50 rad/s^2 limits, no force limit. The thesis's velocity limit of 5 rad/s is above
   every HRP-2 arm limit (2.24-4.73 rad/s), so odori keeps the model's limits (scale 1.0), which
   imply it; the acceleration limit is exact at the knots (q'' is piecewise linear). Expected fail,
-  measured on the full clip (odori run --no-render): every limit is certified, but near t = 1.88 s
-  the right wrist hits the waist (contact BODY-RARM_LINK5, then RARM_LINK4 and LARM_LINK4) and the
-  blocked RARM_JOINT2 trips the 2%-of-range stop at about 1.9 s: the fit has no self-collision
-  constraint, and the dancer's hands pass where HRP-2's wide waist is.
-  Re-measured on 2026-12-17 (full clip, with the self-contact stop and the servo's D gain
-  as rotor inertia in the fit's torque): fail, RMS 0.1163 rad, certificate met; the replay stops at a self-contact BODY-RARM_LINK5 at 1.883 s. Along the
-  reference the closest pair is waist|LARM_palm at -121.6 mm (no collision limit: the thesis had none).
+  measured on the full clip (odori run --no-render, 2026-12-17; CI's --quick run is the whole clip
+  too): every imposed limit is certified, plus odori's default self-collision limit (closest pair
+  at 10.0 mm, no contact), RMS 0.1185 rad; the replay stops where the chest yaw's servo saturates,
+  CHEST_JOINT0 at 6.640 s (1.039 of its threshold): with no force limit the chest's inverse
+  dynamics torque reaches the effort, where the saturated servo cannot win back its lag (the
+  thesis's fig. 6.4 pattern). Before the collision limit the right wrist hit the waist at 1.88 s
+  (self-contact BODY-RARM_LINK5).
 expect: fail
 motion:
   source: ../../../shared/mocap/cmu_60_12_salsa_lead.bvh
@@ -25,3 +25,8 @@ fit:
     torque: {scale: null}
 refine:
   levels: 0
+
+# a single-level fit of the whole clip takes seconds, and its servo stop
+# comes after 4 s: CI's --quick run uses the whole clip
+quick:
+  duration_s: 15

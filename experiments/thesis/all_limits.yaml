@@ -4,18 +4,25 @@ name: thesis_all_limits
 description: >-
   What the thesis could not do (ch. 7: "the method that limits both velocity and force
   simultaneously and effectively is yet to be found"): angle (5 deg buffer), velocity 1.0x (exact
-  span peaks) and torque 1.0x (mj_inverse at every 200 Hz sample) together on the salsa, every
-  limit certified. Expected fail, measured on the full clip (odori run --no-render): the fit
-  converges in 8 rounds with every limit certified (velocity and torque peaks both at 1.000x),
-  but near t = 1.88 s the right wrist hits the waist (contact BODY-RARM_LINK5, then RARM_LINK4 and LARM_LINK4) and the blocked RARM_JOINT2 trips
-  the 2%-of-range stop at about 1.9 s: the fit has no self-collision constraint, and the dancer's
-  hands pass where HRP-2's wide waist is.
-  Re-measured on 2026-12-17 (full clip, with the self-contact stop and the servo's D gain
-  as rotor inertia in the fit's torque): fail, RMS 0.1207 rad, certificate met; the replay stops at a self-contact BODY-RARM_LINK5 at 1.883 s. Along the
-  reference the closest pair is waist|LARM_palm at -114.9 mm (no collision limit: the thesis had none).
-expect: fail
+  span peaks) and torque 1.0x, the thesis's force limit (mj_inverse at every 200 Hz sample),
+  together on the salsa, every limit certified, plus odori's default self-collision limit (1 cm).
+  Expected pass, measured on the full clip (odori run --no-render, 2026-12-17; CI's --quick run is
+  the whole clip too): the fit converges in 20 rounds with every limit certified, RMS 0.1224 rad,
+  the closest pair waist|LARM_palm at 10.0 mm (2.14 s), and the replay completes with no contact,
+  every joint at most 0.42 of its stop threshold (RARM_JOINT2). Without the collision limit, as the
+  thesis had none, the reference puts a palm 11.5 cm into the waist and the replay stops at a
+  self-contact BODY-RARM_LINK5 at 1.883 s (RMS 0.1207 rad).
+expect: pass
 motion:
   source: ../../../shared/mocap/cmu_60_12_salsa_lead.bvh
   trim_start_s: 0.05
+fit:
+  limits:
+    torque: {scale: 1.0}  # the thesis's force limit (odori's default is 0.9)
 refine:
   levels: 0
+
+# a single-level fit of the whole clip takes seconds, and its servo stop
+# comes after 4 s: CI's --quick run uses the whole clip
+quick:
+  duration_s: 15

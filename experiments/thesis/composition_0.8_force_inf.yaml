@@ -2,14 +2,17 @@
 # The first ~4 frames ramp in from an unrelated pose, so the lead-in is trimmed.
 name: thesis_composition_0.8_force_inf
 description: >-
-  Thesis fig. 6.7 (left): angle limit and velocity limit 0.8x with no force limit. The thesis notes
-  that the velocity limit alone can raise the force (middle of its force trajectory) and that
-  limiting velocity and force together was 'yet to be found'. odori's angle limit is the 5 deg
-  buffer, not the thesis's 80% of range. Expected fail, measured on the full clip (odori run
-  --no-render): every imposed limit is certified, but near t = 1.88 s the right wrist hits the
-  waist (contact BODY-RARM_LINK5, then RARM_LINK4 and LARM_LINK4) and the blocked RARM_JOINT2 trips
-  the 2%-of-range stop at about 1.9 s: the fit has no self-collision constraint, and the dancer's
-  hands pass where HRP-2's wide waist is.
+  Thesis fig. 6.7 (left): angle limit and velocity limit 0.8x with no force limit. The thesis
+  notes that the velocity limit alone can raise the force (middle of its force trajectory) and
+  that limiting velocity and force together was 'yet to be found'. odori's angle limit is the 5
+  deg buffer, not the thesis's 80% of range. Expected fail, measured on the full clip (odori run
+  --no-render, 2026-12-17; CI's --quick run is the whole clip too): every imposed limit is
+  certified, plus odori's default self-collision limit (closest pair at 10.0 mm, no contact), RMS
+  0.1379 rad; the replay stops where the chest yaw's servo saturates, CHEST_JOINT0 at 6.435 s
+  (1.005 of its threshold): with no force limit the chest's inverse dynamics torque reaches the
+  effort, where the saturated servo cannot win back its lag (the thesis's fig. 6.4 pattern).
+  Before the collision limit the right wrist hit the waist at 1.88 s (self-contact BODY-
+  RARM_LINK5).
 expect: fail
 motion:
   source: ../../../shared/mocap/cmu_60_12_salsa_lead.bvh
@@ -20,3 +23,8 @@ fit:
     torque: {scale: null}
 refine:
   levels: 0
+
+# a single-level fit of the whole clip takes seconds, and its servo stop
+# comes after 4 s: CI's --quick run uses the whole clip
+quick:
+  duration_s: 15

@@ -1029,15 +1029,6 @@ class AlmProblem : public ceres::EvaluationCallback {
       // stalled (no progress twice): the trust region is stuck at a kink of
       // the penalty; switch the step acceptance and relax the penalty
       stalled_ = max_g > close && max_g >= kStallRatio * previous ? stalled_ + 1 : 0;
-      // stuck where every peak is already within its limit (the targets sit
-      // inside them): done, rather than relaxing the penalty away from a
-      // feasible point (14 s salsa lead with collision: velocity 5.5e-5 past
-      // its target, under its limit, and the relaxed rounds cost 8 more)
-      if (stalled_ >= 1 && worst.empty() && collision_worst_.empty() && collision_met &&
-          complementarity_ <= kStopComplementarity) {
-        out.converged = true;
-        break;
-      }
       if (stalled_ >= 2) {
         nonmonotonic_ = !nonmonotonic_;
         mu_ = std::max(kMuStart, mu_ * kStallMuFactor);

@@ -32,8 +32,12 @@ struct LimitOptions {
   VelocityMode velocity_mode = VelocityMode::kExact;
   // acceleration: |q̈| <= limit, the same absolute limit for every joint
   std::optional<double> acceleration_limit;  // [rad/s^2]
-  // torque: |τ| <= scale * model effort limit, τ = ID(q, q̇, q̈) all joints coupled
-  std::optional<double> torque_scale = 1.0;
+  // torque: |τ| <= scale * model effort limit, τ = ID(q, q̇, q̈) all joints
+  // coupled. 0.9 by default: the PD servo saturates at the effort, and where
+  // τ sits at the effort it can only produce τ itself, so M ë = τ - τ_m = 0
+  // and the tracking error keeps the rate it had (Bandai dance, chest yaw at
+  // 1.0: -0.43 rad/s for 80 ms into the stop; at 0.9 it passes, same RMS).
+  std::optional<double> torque_scale = 0.9;
   TorqueSamples torque_samples = TorqueSamples::kAll;
   // servo tracking: HRP-2's PD servo delivers a torque tau only with a
   // tracking error of about tau / kp, so a joint whose kp x stop threshold is

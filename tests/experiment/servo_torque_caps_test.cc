@@ -41,10 +41,10 @@ TEST_F(ServoTorqueCapsTest, CapIsFractionTimesKpTimesThreshold) {
   EXPECT_NEAR(capped.limits.torque_cap_nm[yaw], 0.8 * 430.0 * 0.02 * (1.6057 + 1.6057), 1e-9);
   EXPECT_NEAR(TorqueLimit(capped.limits, yaw, info.effort_limit), capped.limits.torque_cap_nm[yaw], kTolerance);
   EXPECT_LT(TorqueLimit(capped.limits, yaw, info.effort_limit), info.effort_limit);
-  // the elbow's stiff servo (8700 N m/rad) is not the binding limit: the effort is
+  // the elbow's stiff servo (8700 N m/rad) is not the binding limit: the scaled effort is
   const int elbow = robot_->JointIndex("RARM_JOINT3");
   EXPECT_NEAR(TorqueLimit(capped.limits, elbow, robot_->joints()[elbow].effort_limit),
-              robot_->joints()[elbow].effort_limit, kTolerance);
+              *fit.limits.torque_scale * robot_->joints()[elbow].effort_limit, kTolerance);
   // an absolute threshold (hrpsys's 0.2 rad) scales the cap with it
   replay.stop_rad = 0.2;
   const FitOptions hrpsys = WithServoTorqueCaps(fit, *robot_, replay);
