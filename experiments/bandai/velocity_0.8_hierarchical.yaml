@@ -5,11 +5,13 @@
 name: bandai_velocity_0.8_hierarchical
 description: >-
   Thesis fig. 6.4 on the Bandai dance: velocity 0.8x with two refinement levels, no force limit;
-  the replay decides whether the servos keep up. Expected fail, measured with --quick (9-13 s):
-  both levels are kept (RMS 0.232 -> 0.209 -> 0.201 rad), and at t = 2.455 s the left wrist yaw
-  (LARM_JOINT4) reaches its 2%-of-range stop by a hair (0.06423 rad, 1.00002 of the threshold),
-  the servo saturation byebye_defaults shows, here on a knife edge:
-  a change that moves this fit slightly can flip the verdict.
+  the replay decides whether the servos keep up. Expected fail, measured with --quick (9-13 s,
+  2026-12-17, with odori's default self-collision limit, 1 cm): both levels are kept (RMS 0.232
+  -> 0.209 -> 0.202 rad), and at t = 2.835 s the right shoulder pitch (RARM_JOINT0) passes its
+  2%-of-range stop (0.0864 > 0.0838 rad): without a force limit its servo saturates. On the full
+  20 s window (odori run --no-render) it fails too: RMS 0.3346 rad (both levels rejected),
+  certificate met, closest pair waist|LARM_palm at 10.0 mm, and the replay stops at CHEST_JOINT0
+  (1.001 of its threshold) at 9.015 s.
 expect: fail
 motion:
   source: ../../../shared/mocap/bandai1_dance-short_normal_001.bvh
