@@ -122,12 +122,14 @@ std::string SummaryJson(const RunRecord& r) {
   }
   const CollisionCheck& cc = fit.certificate.collision;
   const Json margin = cc.enabled ? Json(cc.margin_m) : Json(nullptr);
-  limits["collision"] = {{"min_distance_m", cc.min_distance_m},
-                         {"margin_m", margin},
-                         {"pair", cc.pair},
-                         {"time_s", cc.time_s},
-                         {"between_samples_bound_m", cc.between_samples_bound_m},
-                         {"met", cc.met}};
+  // the closest pair; the certificate adds its settings and every pair
+  const Json closest = {{"min_distance_m", cc.min_distance_m},
+                        {"margin_m", margin},
+                        {"pair", cc.pair},
+                        {"time_s", cc.time_s},
+                        {"between_samples_bound_m", cc.between_samples_bound_m},
+                        {"met", cc.met}};
+  limits["collision"] = closest;
   Json pairs = Json::array();
   for (const PairCheck& p : cc.pairs)
     pairs.push_back({{"pair", p.pair},
@@ -137,22 +139,17 @@ std::string SummaryJson(const RunRecord& r) {
                      {"time_s", p.time_s},
                      {"between_samples_bound_m", p.between_samples_bound_m},
                      {"met", p.met}});
+  Json cert_collision = closest;
+  cert_collision["enabled"] = cc.enabled;
+  cert_collision["tolerance_m"] = kCollisionTolerance;
+  cert_collision["query_radius_m"] = kCertificateQueryRadius;
+  cert_collision["pairs"] = pairs;
   j["limits"] = limits;
   j["certificate"] = {{"all_met", fit.certificate.all_met},
                       {"tolerance", kLimitTolerance},
                       {"violations", fit.certificate.violations},
                       {"joints", cert_joints},
-                      {"collision",
-                       {{"enabled", cc.enabled},
-                        {"margin_m", margin},
-                        {"tolerance_m", kCollisionTolerance},
-                        {"query_radius_m", kCertificateQueryRadius},
-                        {"min_distance_m", cc.min_distance_m},
-                        {"time_s", cc.time_s},
-                        {"pair", cc.pair},
-                        {"between_samples_bound_m", cc.between_samples_bound_m},
-                        {"met", cc.met},
-                        {"pairs", pairs}}}};
+                      {"collision", cert_collision}};
   j["limit_options"] = {{"angle_buffer_rad", Optional(config.fit.limits.angle_buffer_rad)},
                         {"velocity_scale", Optional(config.fit.limits.velocity_scale)},
                         {"velocity_mode", config.fit.limits.velocity_mode == VelocityMode::kExact ? "exact" : "thesis"},

@@ -36,15 +36,20 @@ TEST(VerdictTest, ReasonsListEveryCauseOnce) {
                                    "servo stop: RARM_JOINT3 tracking error 0.0712 rad > threshold 0.0485 rad at t=3.405 s"));
 }
 
-TEST(VerdictTest, SelfContactIsAReasonNamingBothLinksAndTheTime) {
-  FitResult fit;
-  ReplayResult replay;
+// The demo's stop without the collision limit: the right finger in the left palm.
+StopEvent PalmsSelfContact() {
   StopEvent stop;
   stop.time_s = 6.41;
   stop.reason = "self-contact";
   stop.body1 = "RARM_LINK5";
   stop.body2 = "LARM_LINK5";
-  replay.stop = stop;
+  return stop;
+}
+
+TEST(VerdictTest, SelfContactIsAReasonNamingBothLinksAndTheTime) {
+  FitResult fit;
+  ReplayResult replay;
+  replay.stop = PalmsSelfContact();
   std::vector<std::string> reasons;
   EXPECT_FALSE(Verdict(fit, replay, &reasons));
   EXPECT_THAT(reasons, ElementsAre("self-contact: RARM_LINK5 with LARM_LINK5 at t=6.410 s"));
@@ -158,12 +163,7 @@ TEST_F(SummaryJsonTest, StopIsWrittenWithItsFields) {
 
 TEST_F(SummaryJsonTest, SelfContactStopNamesBothLinks) {
   replay_.completed = false;
-  StopEvent stop;
-  stop.time_s = 6.41;
-  stop.reason = "self-contact";
-  stop.body1 = "RARM_LINK5";
-  stop.body2 = "LARM_LINK5";
-  replay_.stop = stop;
+  replay_.stop = PalmsSelfContact();
   replay_.contacts = {ContactEvent{6.41, "RARM_LINK5", "LARM_LINK5", "RARM_palm", "LARM_palm"}};
   const nlohmann::json j = nlohmann::json::parse(SummaryJson(record_));
   EXPECT_EQ(j["replay"]["stop"]["reason"], "self-contact");
