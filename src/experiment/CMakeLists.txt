@@ -12,7 +12,7 @@ add_library(odori_experiment_config
 add_library(odori::experiment_config ALIAS odori_experiment_config)
 target_include_directories(odori_experiment_config PUBLIC ${ODORI_SOURCE_ROOT}/src ${ODORI_SOURCE_ROOT})
 target_link_libraries(odori_experiment_config
-  PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json Threads::Threads
+  PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json Threads::Threads odori::text
   PRIVATE odori_warnings)
 
 # odori_experiment: the pipeline over every stage library.

@@ -9,8 +9,10 @@
 #include "experiment/config.h"
 #include "experiment/csv_table.h"
 #include "experiment/result_files.h"
+#include "experiment/results_dir.h"
 #include "experiment/retarget_report.h"
 #include "motion/retarget.h"
+#include "motion/text_encoding.h"
 #include "render/render_replay.h"
 #include "robot/robot_model.h"
 
@@ -24,14 +26,16 @@ int RunRetargetCommand(const RetargetCommandOptions& options) {
   const RobotModel robot = RobotModel::Load(model);
   RetargetOptions retarget;
   if (options.trim_s) retarget.trim_start_s = *options.trim_s;
-  const bool demo = options.clip == kBuiltinDemo;
-  if (!demo && !fs::is_regular_file(options.clip)) throw MotionInputError(options.clip + ": cannot read the BVH clip (no such file)");
+  const bool demo = options.clip == kBuiltinDemo;  // a clip is checked where it is read (ParseBvhFile)
+  if (!IsValidUtf8(options.clip))
+    throw MotionInputError(options.clip + ": the clip's path is not UTF-8 (retarget.json names it)");
   const RetargetResult motion = demo ? MakeDemoDance(robot, retarget) : RetargetFile(options.clip, robot, retarget);
 
   // write both files next to each other, the directory created on demand
   std::error_code ec;
   fs::create_directories(options.out_dir, ec);
-  if (!fs::is_directory(options.out_dir)) throw std::runtime_error(options.out_dir + ": cannot create the output directory");
+  if (!fs::is_directory(options.out_dir))
+    throw OutputDirError(options.out_dir + ": cannot create the output directory" + (ec ? ": " + ec.message() : ""));
   WriteCsv(TrajectoryTable(motion.trajectory), (fs::path(options.out_dir) / "reference_raw.csv").string());
   const std::string clip = demo ? options.clip : fs::path(options.clip).filename().string();
   std::ofstream out(fs::path(options.out_dir) / "retarget.json", std::ios::binary);

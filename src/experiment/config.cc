@@ -1,7 +1,9 @@
 #include "experiment/config.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -13,6 +15,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include "experiment/number_format.h"
+#include "motion/joint_trajectory.h"
+#include "motion/text_encoding.h"
 
 namespace odori {
 namespace {
@@ -20,6 +24,11 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// A config is a page of YAML: 1 MiB holds any real one, and caps what a
+// hostile file can make yaml-cpp allocate (README "Reliability").
+constexpr std::uintmax_t kMaxConfigBytes = 1 << 20;
+// The shortest duration that leaves kMinMotionSamples at 200 Hz [s].
+constexpr double kMinDurationSeconds = (kMinMotionSamples - 1) / kControlRateHz;
 
 // Where a value came from: the file (with line) or the --set that wrote it.
 struct Context {
@@ -116,6 +125,28 @@ std::string Resolve(const std::string& base_dir, const std::string& value) {
   fs::path p(value);
   if (p.is_relative()) p = fs::path(base_dir) / p;
   return p.lexically_normal().string();
+}
+
+// Why `path` is not a readable regular file ("" when it is).
+std::string NotARegularFile(const std::string& path) {
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (status.type() == fs::file_type::not_found) return "no such file";
+  if (fs::is_directory(status)) return "it is a directory";
+  if (!fs::is_regular_file(status)) return "not a regular file";
+  return "";
+}
+
+// The resolved path must exist as a file and, since results name it in
+// JSON, be UTF-8.
+void CheckInputFile(const Context& ctx, const std::string& path, const YAML::Node& n, const std::string& what,
+                    const std::string& resolved) {
+  if (!IsValidUtf8(resolved))
+    Fail(ctx, path, n, "must be a path in UTF-8 (the resolved path " + resolved + " is not)");
+  const std::string why = NotARegularFile(resolved);
+  if (!why.empty())
+    Fail(ctx, path, n, "must name an existing " + what + " (resolved against the config's directory: " + resolved +
+                           ": " + why + ")");
 }
 
 // One config key: how to read it, how to write it back.
@@ -240,8 +271,8 @@ Field PathField(const std::string& path, Get get, const std::string& default_tex
       return;
     }
     const std::string resolved = Resolve(ctx.base_dir, value);
-    if (must_exist && !fs::is_regular_file(resolved))
-      Fail(ctx, path, n, "must name an existing file (resolved against the config's directory: " + resolved + ")");
+    if (must_exist) CheckInputFile(ctx, path, n, "file", resolved);
+    if (!IsValidUtf8(resolved)) Fail(ctx, path, n, "must be a path in UTF-8 (the resolved path " + resolved + " is not)");
     get(c) = resolved;
   };
   f.write = [=](YAML::Emitter& out, const ExperimentConfig& c) { EmitString(out, get(c)); };
@@ -363,9 +394,7 @@ const std::vector<Field>& Fields() {
         if (value.rfind("builtin:", 0) == 0) Fail(ctx, "motion.source", n, "must be builtin:demo or a BVH file");
         if (value.empty()) Fail(ctx, "motion.source", n, "must be builtin:demo or a BVH file");
         const std::string resolved = Resolve(ctx.base_dir, value);
-        if (!fs::is_regular_file(resolved))
-          Fail(ctx, "motion.source", n,
-               "must name an existing BVH file (resolved against the config's directory: " + resolved + ")");
+        CheckInputFile(ctx, "motion.source", n, "BVH file", resolved);
         c.motion.source = value;
         c.motion.source_path = resolved;
       };
@@ -375,9 +404,10 @@ const std::vector<Field>& Fields() {
       v.push_back(f);
     }
     v.push_back(DoubleField("motion.trim_start_s", [](auto& c) -> auto& { return c.motion.trim_start_s; },
-                            NonNegative(), "lead-in dropped from the clip [s]"));
-    v.push_back(OptionalDoubleField("motion.duration_s", [](auto& c) -> auto& { return c.motion.duration_s; }, Positive(),
-                                    "seconds of clip used after the trim [s]; null = whole clip"));
+                            NonNegative(kMaxMotionSeconds), "lead-in dropped from the clip [s]"));
+    v.push_back(OptionalDoubleField("motion.duration_s", [](auto& c) -> auto& { return c.motion.duration_s; },
+                                    Range{kMinDurationSeconds, kMaxMotionSeconds},
+                                    "seconds of clip used after the trim, at least 4 samples [s]; null = whole clip"));
     v.push_back(PathField("motion.dialect_file", [](auto& c) -> auto& { return c.motion.dialect_file; }, "\"\"",
                           "YAML joint->segment mapping of the BVH skeleton; \"\" = detect", true, true));
     v.push_back(DoubleField("motion.hand_opening_rad", [](auto& c) -> auto& { return c.motion.hand_opening_rad; },
@@ -460,8 +490,9 @@ const std::vector<Field>& Fields() {
                             "a named camera of the scene", CheckNonEmpty));
     v.push_back(BoolField("render.skeleton", [](auto& c) -> auto& { return c.render.options.draw_skeleton; },
                           "draw the retargeted human (robot-scaled arms, orange) beside the robot"));
-    v.push_back(DoubleField("quick.duration_s", [](auto& c) -> auto& { return c.quick.duration_s; }, Positive(),
-                            "--quick: seconds of clip used [s]"));
+    v.push_back(DoubleField("quick.duration_s", [](auto& c) -> auto& { return c.quick.duration_s; },
+                            Range{kMinDurationSeconds, kMaxMotionSeconds},
+                            "--quick: seconds of clip used, at least 4 samples [s]"));
     v.push_back(IntField("quick.width", [](auto& c) -> auto& { return c.quick.width; }, 16, 4096, "--quick: frame width [px]"));
     v.push_back(IntField("quick.height", [](auto& c) -> auto& { return c.quick.height; }, 16, 4096, "--quick: frame height [px]"));
     v.push_back(StringListField("report.plot_joints", [](auto& c) -> auto& { return c.report.plot_joints; },
@@ -579,6 +610,15 @@ ExperimentConfig ParseConfig(const std::string& yaml_text, const std::string& or
   ctx.origin = origin;
   ctx.base_dir = fs::absolute(base_dir).lexically_normal().string();
 
+  if (yaml_text.size() > kMaxConfigBytes)
+    throw ConfigError(origin + ": the config is larger than the cap of " + std::to_string(kMaxConfigBytes) +
+                      " bytes (1 MiB)");
+  // text, not bytes: a non-UTF-8 value would surface only in summary.json
+  if (const size_t bad = FirstInvalidUtf8(yaml_text); bad != std::string::npos) {
+    const long line = 1 + static_cast<long>(std::count(yaml_text.begin(), yaml_text.begin() + bad, '\n'));
+    throw ConfigError(origin + ":" + std::to_string(line) + ": the config is not UTF-8 text (byte " +
+                      std::to_string(bad) + " breaks it)");
+  }
   // parse the file: syntax errors carry their line
   YAML::Node root;
   try {
@@ -587,12 +627,15 @@ ExperimentConfig ParseConfig(const std::string& yaml_text, const std::string& or
     throw ConfigError(origin + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
                       ": YAML syntax error: " + e.msg);
   }
-  if (root.IsNull() || !root.IsDefined()) root = YAML::Node(YAML::NodeType::Map);
+  if (root.IsNull() || !root.IsDefined())
+    throw ConfigError(origin + ": the config is empty (it needs at least a key; the demo is `motion: {source: " +
+                      kBuiltinDemo + "}`)");
   if (!root.IsMap()) throw ConfigError(origin + ": the config must be a YAML map of keys (name, motion, fit, ...)");
 
   // apply --set overrides into the tree, in order
   for (const ConfigOverride& o : overrides) {
     const std::string text = "--set " + o.key + "=" + o.value;
+    if (!IsValidUtf8(text)) throw ConfigError(origin + ": " + text + ": the value is not UTF-8 text");
     if (!IsKnownKey(o.key)) {
       const size_t dot = o.key.rfind('.');
       const std::string parent = dot == std::string::npos ? "" : o.key.substr(0, dot);
@@ -623,12 +666,21 @@ ExperimentConfig ParseConfig(const std::string& yaml_text, const std::string& or
 }
 
 ExperimentConfig LoadConfig(const std::string& path, const std::vector<ConfigOverride>& overrides) {
-  std::ifstream in(path);
-  if (!fs::is_regular_file(path) || !in) throw ConfigError(path + ": cannot read the experiment config (no such file)");
-  std::stringstream text;
-  text << in.rdbuf();
+  const std::string why = NotARegularFile(path);
+  if (!why.empty()) throw ConfigError(path + ": cannot read the experiment config (" + why + ")");
+  std::error_code ec;
+  if (fs::file_size(path, ec) > kMaxConfigBytes)
+    throw ConfigError(path + ": the config is larger than the cap of " + std::to_string(kMaxConfigBytes) +
+                      " bytes (1 MiB); is it a config?");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(path + ": cannot read the experiment config (" + std::strerror(errno) + ")");
+  std::string text(kMaxConfigBytes + 1, '\0');  // bounded: the size may change after the check
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<size_t>(in.gcount()));
+  if (text.size() > kMaxConfigBytes)
+    throw ConfigError(path + ": the config is larger than the cap of " + std::to_string(kMaxConfigBytes) + " bytes");
   const std::string dir = fs::absolute(path).parent_path().string();
-  return ParseConfig(text.str(), path, dir, overrides);
+  return ParseConfig(text, path, dir, overrides);
 }
 
 std::string ResolvedConfigYaml(const ExperimentConfig& config) {

@@ -7,6 +7,9 @@
 #include <fstream>
 #include <memory>
 #include <ostream>
+#include <string_view>
+
+#include <mujoco/mujoco.h>
 
 #include "experiment/human_skeleton.h"
 #include "experiment/plots.h"
@@ -21,6 +24,7 @@
 #include "fit/fit.h"
 #include "fit/refine.h"
 #include "motion/retarget.h"
+#include "motion/text_encoding.h"
 #include "render/render_replay.h"
 #include "render/scene_model.h"
 #include "robot/mujoco_inverse_dynamics.h"
@@ -42,10 +46,12 @@ void WriteText(const std::string& path, const std::string& text) {
   if (!out) throw std::runtime_error(path + ": write failed");
 }
 
-// Keeps the first `duration_s` of the motion (samples 0 .. duration * rate).
+// Keeps the first `duration_s` of the motion (samples 0 .. duration * rate);
+// the config bounds duration_s to [kMinDurationSeconds, 24 h].
 void Crop(RetargetResult& motion, double duration_s) {
   JointTrajectory& t = motion.trajectory;
-  const int keep = std::min(t.num_samples(), static_cast<int>(std::floor(duration_s * t.rate_hz + 1e-9)) + 1);
+  const double wanted = std::floor(duration_s * t.rate_hz + 1e-9) + 1;  // in double: no int overflow
+  const int keep = wanted < t.num_samples() ? static_cast<int>(wanted) : t.num_samples();
   if (keep >= t.num_samples()) return;
   t.angles.conservativeResize(keep, Eigen::NoChange);
   for (Eigen::MatrixXd* points : {&motion.hands.right, &motion.hands.left, &motion.elbows.right, &motion.elbows.left})
@@ -74,6 +80,21 @@ void ApplyRunModes(ExperimentConfig& config, bool quick, bool no_render) {
   }
   if (no_render) config.render.enabled = false;
 }
+
+namespace {
+
+// Every name in the model (bodies, geoms, joints) reaches summary.json: the
+// MJCF's text must be UTF-8 there as everywhere.
+void RequireUtf8Names(const RobotModel& robot) {
+  const mjModel* m = robot.model();
+  for (int start = 0; start < m->nnames;) {
+    const std::string_view name(m->names + start);
+    if (!IsValidUtf8(name)) throw ModelError(robot.path() + ": the model has a name that is not UTF-8 text");
+    start += static_cast<int>(name.size()) + 1;
+  }
+}
+
+}  // namespace
 
 void ValidateAgainstModel(const ExperimentConfig& config, const std::vector<std::string>& model_joints) {
   CheckJoints(config, "fit.joints", config.fit.joints, model_joints);
@@ -111,6 +132,8 @@ RunOutcome RunExperiment(const ExperimentConfig& config, const RunOptions& optio
   Clock::time_point t = begin("retarget");
   const RobotModel robot = RobotModel::Load(config.model);
   record.robot = &robot;
+  RequireRetargetModel(robot);
+  RequireUtf8Names(robot);
   ValidateAgainstModel(config, robot.JointNames());
   const std::string out = options.out_dir.empty() ? (fs::path("results") / config.name).string() : options.out_dir;
   ResultsDir dir(out);

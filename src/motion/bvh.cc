@@ -1,11 +1,17 @@
 #include "motion/bvh.h"
 
+#include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <string_view>
 #include <unordered_map>
+
+#include "motion/joint_trajectory.h"
+#include "motion/text_encoding.h"
 
 namespace odori {
 namespace {
@@ -58,6 +64,7 @@ class Scanner {
   }
   int line() const { return line_; }
   bool at_end() const { return p_ == end_; }
+  long long bytes_left() const { return end_ - p_; }
 
   [[noreturn]] void Fail(int line, const std::string& what) const {
     throw MotionInputError(origin_ + ":" + std::to_string(line) + ": " + what);
@@ -158,6 +165,7 @@ void ParseHierarchy(Scanner& scanner, BvhClip* clip) {
       name += word.text;
     }
     if (name.empty()) scanner.Fail(keyword.line, "expected a joint name after " + std::string(keyword.text));
+    if (!IsValidUtf8(name)) scanner.Fail(keyword.line, "the joint name is not UTF-8 text");
     if (static_cast<int>(clip->joints.size()) >= kBvhMaxJoints) {
       scanner.Fail(keyword.line, "too many joints: more than the cap of " + std::to_string(kBvhMaxJoints));
     }
@@ -324,14 +332,29 @@ void ParseMotion(Scanner& scanner, BvhClip* clip) {
   if (clip->frame_time_s <= 0.0) {
     scanner.Fail(time_token.line, "Frame Time " + std::string(time_token.text) + " must be > 0 seconds");
   }
+  if (clip->frame_time_s < kBvhMinFrameTime || clip->frame_time_s > kBvhMaxFrameTime) {
+    scanner.Fail(time_token.line, "Frame Time " + std::string(time_token.text) +
+                                      " s is outside [0.0001, 1] s (10 kHz to 1 Hz capture)");
+  }
+  if ((frames - 1) * clip->frame_time_s > kMaxMotionSeconds) {
+    scanner.Fail(time_token.line, "Frames: " + std::to_string(frames) + " at Frame Time " +
+                                      std::string(time_token.text) + " s last longer than the cap of 24 h");
+  }
   const int frames_line = frames_token.line;
   if (const Token extra = scanner.NextOnLine(); !extra.eof()) {
     scanner.Fail(extra.line, "unexpected " + Quote(extra.text) +
                                  " after the Frame Time value (frames start on the next line)");
   }
 
+  // each value takes at least one character and a separator, so the text
+  // left starts at most this many frames: a corrupt frame count sets aside
+  // no more memory than the text could fill (a frame past it would run
+  // into the end of the file and fail as truncated)
+  const long long values_left = (scanner.bytes_left() + 1) / 2;
+  const int rows = static_cast<int>(std::min<long long>(frames, (values_left + channels - 1) / channels));
+  clip->motion.resize(rows, channels);
+
   // rows: one frame per row, a row may wrap lines but must end its frame at a line end
-  std::vector<double> values(static_cast<size_t>(frames) * channels);
   int frame = 0;       // frames completed
   int in_frame = 0;    // values read of the current frame
   int frame_line = 0;  // line where the current frame started
@@ -347,7 +370,8 @@ void ParseMotion(Scanner& scanner, BvhClip* clip) {
       const double value =
           ParseNumber(scanner, token,
                       "channel " + std::to_string(in_frame + 1) + " of frame " + std::to_string(frame + 1));
-      values[static_cast<size_t>(frame) * channels + in_frame] = value;
+      if (frame >= rows) throw std::logic_error(clip->origin + ": BVH rows outgrew the bound of the text left");
+      clip->motion(frame, in_frame) = value;
       if (++in_frame == channels) {
         const int left = scanner.CountWordsOnLine();
         if (left > 0) {
@@ -372,8 +396,6 @@ void ParseMotion(Scanner& scanner, BvhClip* clip) {
                                      std::to_string(frames_line) + ") but the file ends after " +
                                      std::to_string(frame) + " frames");
   }
-  clip->motion = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
-      values.data(), frames, channels);
 }
 
 }  // namespace
@@ -412,6 +434,15 @@ BvhClip ParseBvhString(const std::string& text, const std::string& origin) {
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
     throw MotionInputError(origin + ":1: empty file, expected BVH text starting with 'HIERARCHY'");
   }
+  // a CR that no LF follows: classic Mac line ends, which the scanner would read as one line
+  for (size_t cr = text.find('\r'); cr != std::string::npos; cr = text.find('\r', cr + 1)) {
+    if (cr + 1 < text.size() && text[cr + 1] == '\n') continue;
+    if (cr + 1 == text.size()) break;  // a CR at the very end ends nothing
+    const long line = 1 + static_cast<long>(std::count(text.begin(), text.begin() + static_cast<long>(cr), '\n'));
+    throw MotionInputError(origin + ":" + std::to_string(line) +
+                           ": a carriage return without a line feed: CR-only (classic Mac) line ends; odori reads "
+                           "LF or CRLF line ends (convert the file, e.g. tr '\\r' '\\n')");
+  }
   BvhClip clip;
   clip.origin = origin;
   Scanner scanner(text, origin);
@@ -421,16 +452,26 @@ BvhClip ParseBvhString(const std::string& text, const std::string& origin) {
 }
 
 BvhClip ParseBvhFile(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (fs::is_directory(status)) throw MotionInputError(path + ":0: cannot read the BVH clip: it is a directory");
+  if (status.type() == fs::file_type::not_found) throw MotionInputError(path + ":0: cannot read the BVH clip (no such file)");
+  if (!fs::is_regular_file(status)) throw MotionInputError(path + ":0: not a regular file (a BVH file is read whole)");
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec) throw MotionInputError(path + ":0: cannot read the file size: " + ec.message());
+  if (size > static_cast<std::uintmax_t>(kBvhMaxFileBytes)) {
+    throw MotionInputError(path + ":0: the file has " + std::to_string(size) + " bytes, more than the cap of " +
+                           std::to_string(kBvhMaxFileBytes) + " (64 MiB)");
+  }
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw MotionInputError(path + ":0: cannot open the file for reading");
-  // one read of the whole file
-  in.seekg(0, std::ios::end);
-  const std::streamoff size = in.tellg();
-  if (size < 0) throw MotionInputError(path + ":0: cannot read the file (not a regular file?)");
-  std::string text(static_cast<size_t>(size), '\0');
-  in.seekg(0, std::ios::beg);
-  in.read(text.data(), size);
-  if (in.gcount() != size) throw MotionInputError(path + ":0: read error");
+  if (!in) throw MotionInputError(path + ":0: cannot open the file for reading: " + std::strerror(errno));
+  // one bounded read: the file may have grown since the size was taken
+  std::string text(static_cast<size_t>(size) + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  if (in.bad()) throw MotionInputError(path + ":0: read error");
+  text.resize(static_cast<size_t>(in.gcount()));
+  if (text.size() > size) throw MotionInputError(path + ":0: the file grew while it was read");
   return ParseBvhString(text, path);
 }
 

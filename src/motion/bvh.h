@@ -19,6 +19,13 @@ inline constexpr int kBvhMaxFrames = 1000000;
 inline constexpr int kBvhMaxJoints = 10000;
 inline constexpr int kBvhMaxChannels = 10000;
 inline constexpr long long kBvhMaxValues = 200000000;  // frames x channels
+// A BVH file is read whole: 64 MiB is about 17 min of a 120 Hz CMU clip
+// (30x the longest shared clip). The parser holds the text and the values,
+// which a frame count checked against the text left bounds to 4x the text.
+inline constexpr long long kBvhMaxFileBytes = 64LL << 20;
+// Frame Time range [s]: 10 kHz to 1 Hz, every capture system there is.
+inline constexpr double kBvhMinFrameTime = 1e-4;
+inline constexpr double kBvhMaxFrameTime = 1.0;
 
 enum class BvhChannel { kXposition, kYposition, kZposition, kXrotation, kYrotation, kZrotation };
 
@@ -53,13 +60,15 @@ struct BvhClip {
 // Parses BVH text; `origin` names it in error messages.
 // @throws MotionInputError on empty or binary text, a truncated hierarchy or
 // motion section, unbalanced braces, unknown channel names, duplicate joint
-// names, a non-numeric, NaN or infinite value, Frame Time <= 0, zero frames,
-// a row with too few or too many values, a frame count that disagrees with the
-// rows, or more than the kBvhMax* caps.
+// names or names that are not UTF-8, a non-numeric, NaN or infinite value, a
+// Frame Time outside [kBvhMinFrameTime, kBvhMaxFrameTime], zero frames, a clip
+// longer than kMaxMotionSeconds, a row with too few or too many values, a frame
+// count that disagrees with the rows or that the text left cannot hold, CR-only
+// line ends, or more than the kBvhMax* caps.
 BvhClip ParseBvhString(const std::string& text, const std::string& origin);
 
 // Reads and parses a BVH file. @throws MotionInputError (also for a file that
-// cannot be read).
+// cannot be read, a directory, or a file larger than kBvhMaxFileBytes).
 BvhClip ParseBvhFile(const std::string& path);
 
 }  // namespace odori

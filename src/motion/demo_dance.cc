@@ -149,11 +149,16 @@ JointTrajectory DemoDanceTrajectory(double rate_hz, double trim_start_s, double 
 }
 
 RetargetResult MakeDemoDance(const RobotModel& robot, const RetargetOptions& options) {
-  if (!(options.rate_hz > 0.0) || !(options.trim_start_s >= 0.0) ||
-      !(options.trim_start_s < kDemoDurationS)) {
+  // the trim must leave kMinMotionSamples of the 10 s dance
+  const bool rate_ok = options.rate_hz > 0.0 && options.rate_hz <= 1000.0;
+  const double latest_trim = rate_ok ? kDemoDurationS - (kMinMotionSamples - 1) / options.rate_hz : 0.0;
+  if (!rate_ok || !(options.trim_start_s >= 0.0) || !(options.trim_start_s <= latest_trim + 1e-9)) {
     throw MotionInputError("builtin:demo: motion.trim_start_s = " + std::to_string(options.trim_start_s) +
-                           " must be in [0, 10) s and rate_hz = " + std::to_string(options.rate_hz) + " > 0");
+                           " must be in [0, " + std::to_string(latest_trim) + "] s, to leave " +
+                           std::to_string(kMinMotionSamples) + " samples of the 10 s dance, and rate_hz = " +
+                           std::to_string(options.rate_hz) + " in (0, 1000]");
   }
+  RequireRetargetModel(robot);
   RetargetResult result;
   result.dialect = "builtin:demo";
   result.source_rate_hz = options.rate_hz;

@@ -9,6 +9,11 @@
 namespace odori {
 
 inline constexpr double kControlRateHz = 200.0;  // HRP-2's input rate [Hz]
+// Input limits (README "Reliability"): the longest motion odori takes, 24 h
+// (17.3 M samples at 200 Hz, within an int), and the fewest samples a fit
+// of cubic B-splines can use (one span has 4 control points).
+inline constexpr double kMaxMotionSeconds = 86400.0;
+inline constexpr int kMinMotionSamples = 4;
 
 struct JointTrajectory {
   double t0_s = 0.0;                     // time of the first sample [s]

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace odori {
 namespace {
@@ -13,7 +16,12 @@ int ResampledCount(int num_source, double source_dt, double t_start, double rate
   if (num_source < 1) return 0;
   const double span = (num_source - 1) * source_dt - t_start;
   if (span < -kTimeTolerance) return 0;
-  return static_cast<int>(std::floor(std::max(0.0, span) * rate_hz + kTimeTolerance * rate_hz)) + 1;
+  const double count = std::floor(std::max(0.0, span) * rate_hz + kTimeTolerance * rate_hz) + 1;
+  // the callers' input limits (24 h, <= 1 kHz) keep this far below; a cast of
+  // a larger double would be undefined
+  if (!(count < static_cast<double>(std::numeric_limits<int>::max())))
+    throw std::invalid_argument("ResampledCount: " + std::to_string(count) + " samples do not fit an int");
+  return static_cast<int>(count);
 }
 
 Eigen::MatrixXd ResampleCatmullRom(const Eigen::MatrixXd& samples, double source_dt, double t_start,

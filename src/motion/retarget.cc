@@ -3,7 +3,9 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <cmath>
+#include <algorithm>
 #include <limits>
+#include <sstream>
 
 #include "motion/bvh.h"
 #include "motion/bvh_kinematics.h"
@@ -94,12 +96,12 @@ Eigen::Vector3d Direction(const Eigen::Vector3d& from, const Eigen::Vector3d& to
 }
 
 void CheckOptions(const RetargetOptions& options, const std::string& origin) {
-  if (!(options.trim_start_s >= 0.0) || !std::isfinite(options.trim_start_s)) {
+  if (!(options.trim_start_s >= 0.0) || !(options.trim_start_s <= kMaxMotionSeconds)) {
     throw MotionInputError(origin + ": motion.trim_start_s = " + std::to_string(options.trim_start_s) +
-                           " must be >= 0");
+                           " must be in [0, 86400] s");
   }
-  if (!(options.rate_hz > 0.0) || !std::isfinite(options.rate_hz)) {
-    throw MotionInputError(origin + ": motion.rate_hz = " + std::to_string(options.rate_hz) + " must be > 0");
+  if (!(options.rate_hz > 0.0) || !(options.rate_hz <= 1000.0)) {
+    throw MotionInputError(origin + ": motion.rate_hz = " + std::to_string(options.rate_hz) + " must be in (0, 1000]");
   }
 }
 
@@ -113,8 +115,31 @@ const std::vector<std::string>& Hrp2JointNames() {
   return kNames;
 }
 
+void RequireRetargetModel(const RobotModel& robot) {
+  const std::vector<std::string> model = robot.JointNames();
+  const std::vector<std::string>& needed = Hrp2JointNames();
+  auto join_missing = [](const std::vector<std::string>& names, const std::vector<std::string>& in) {
+    std::string text;
+    for (const std::string& name : names)
+      if (std::find(in.begin(), in.end(), name) == in.end()) text += (text.empty() ? "" : ", ") + name;
+    return text;
+  };
+  std::string all;
+  for (const std::string& name : needed) all += (all.empty() ? "" : " ") + name;
+  if (const std::string missing = join_missing(needed, model); !missing.empty())
+    throw ModelError(robot.path() + ": lacks the joint(s) " + missing + " that odori's HRP-2 retarget drives (it needs " +
+                     all + ")");
+  if (const std::string extra = join_missing(model, needed); !extra.empty())
+    throw ModelError(robot.path() + ": has joint(s) " + extra + " that odori's HRP-2 retarget does not drive (it needs " +
+                     "exactly " + all + ")");
+  if (!robot.has_hand_frames())
+    throw ModelError(robot.path() + ": lacks the chest body CHEST_LINK1 or a wrist body RARM_LINK5/LARM_LINK5 that the " +
+                     "hand term of the fit needs");
+}
+
 ArmGeometry ArmGeometryFromModel(const RobotModel& robot) {
   constexpr double kConventionTolerance = 1e-6;  // [m]
+  RequireRetargetModel(robot);
   ArmGeometry arms;
   for (Side side : {Side::kRight, Side::kLeft}) {
     const std::string pitch_joint = side == Side::kRight ? "RARM_JOINT0" : "LARM_JOINT0";
@@ -127,7 +152,7 @@ ArmGeometry ArmGeometryFromModel(const RobotModel& robot) {
     const Eigen::Vector3d shoulder = hanging + Eigen::Vector3d(0.0, 0.0, length);
     if (length <= 0.0 ||
         (forward - (shoulder + Eigen::Vector3d(length, 0.0, 0.0))).norm() > kConventionTolerance) {
-      throw std::logic_error(
+      throw ModelError(
           robot.path() + ": the " + pitch_joint +
           " arm does not hang along -z at zero and swing forward at pitch -pi/2 (HRP-2 conventions)");
     }
@@ -145,6 +170,17 @@ ArmGeometry ArmGeometryFromModel(const RobotModel& robot) {
 
 RetargetResult RetargetClip(const BvhClip& clip, const ArmGeometry& arms, const RetargetOptions& options) {
   CheckOptions(options, clip.origin);
+  // what the trim leaves, before any work: a fit needs kMinMotionSamples
+  const int n = clip.num_frames();
+  const double dt = clip.frame_time_s;
+  const int num_out = ResampledCount(n, dt, options.trim_start_s, options.rate_hz);
+  if (num_out < kMinMotionSamples) {
+    std::ostringstream msg;
+    msg << clip.origin << ": the clip lasts " << (n - 1) * dt << " s (" << n << " frames at Frame Time " << dt
+        << " s); after motion.trim_start_s = " << options.trim_start_s << " s it leaves " << num_out
+        << " samples at " << options.rate_hz << " Hz, and the fit needs at least " << kMinMotionSamples;
+    throw MotionInputError(msg.str());
+  }
   // 1. dialect and segment joints
   const SkeletonDialect dialect =
       options.dialect_file.empty() ? DetectDialect(clip) : LoadDialectFile(options.dialect_file);
@@ -158,7 +194,6 @@ RetargetResult RetargetClip(const BvhClip& clip, const ArmGeometry& arms, const 
   const Eigen::Matrix3d forearm_axes[2] = {ForearmAxes(clip, at(fore[0]), at(hand[0])),
                                            ForearmAxes(clip, at(fore[1]), at(hand[1]))};
 
-  const int n = clip.num_frames();
   Eigen::MatrixXd raw = Eigen::MatrixXd::Zero(n, kNumHrp2Joints);
   std::vector<ArmDirections> directions[2] = {std::vector<ArmDirections>(n), std::vector<ArmDirections>(n)};
   Eigen::MatrixXd human_wrist[2] = {Eigen::MatrixXd(n, 3),
@@ -206,13 +241,7 @@ RetargetResult RetargetClip(const BvhClip& clip, const ArmGeometry& arms, const 
     raw.col(first + kHandJoint).setConstant(options.hand_opening_rad);
   }
 
-  // 5. trim the lead-in and resample to the control rate
-  const double dt = clip.frame_time_s;
-  const int num_out = ResampledCount(n, dt, options.trim_start_s, options.rate_hz);
-  if (num_out < 1) {
-    throw MotionInputError(clip.origin + ": motion.trim_start_s = " + std::to_string(options.trim_start_s) +
-                           " s is not shorter than the clip (" + std::to_string((n - 1) * dt) + " s)");
-  }
+  // 5. trim the lead-in and resample to the control rate (num_out above)
   RetargetResult result;
   result.dialect = dialect.name;
   result.source_rate_hz = clip.rate_hz();

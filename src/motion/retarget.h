@@ -47,6 +47,11 @@ struct RetargetResult {
 // HEAD_JOINT0, HEAD_JOINT1, RARM_JOINT0..6, LARM_JOINT0..6.
 const std::vector<std::string>& Hrp2JointNames();
 
+// The model the retarget drives must have exactly Hrp2JointNames() and the
+// chest and wrist bodies of the hand term. @throws ModelError naming the
+// model and the joints it lacks or has in excess.
+void RequireRetargetModel(const RobotModel& robot);
+
 // The robot's arms for the hand targets (5.2), in the chest frame
 // (CHEST_LINK1), and the arm joints' ranges the IK's held angles aim for
 // (defaults: HRP-2, hrp2/PARAMETERS.md).
@@ -66,8 +71,9 @@ struct ArmGeometry {
 // Reads the shoulders and arm lengths from the model's forward kinematics
 // (RobotModel::HandPosition at the zero pose and at shoulder pitch -pi/2)
 // and the arm ranges from its joint table.
-// @throws std::logic_error if the model's arm does not follow the HRP-2
-// conventions (hanging along -z at zero, pitch about y).
+// @throws ModelError if the model is not one RequireRetargetModel accepts, or
+// its arm does not follow the HRP-2 conventions (hanging along -z at zero,
+// pitch about y).
 ArmGeometry ArmGeometryFromModel(const RobotModel& robot);
 
 // The model-free core of Retarget: the trajectory has Hrp2JointNames() in that

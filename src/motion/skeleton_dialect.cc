@@ -2,7 +2,12 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
 #include <set>
+
+#include "motion/text_encoding.h"
 
 namespace odori {
 namespace {
@@ -27,7 +32,7 @@ int MatchCount(const BvhClip& clip, const SkeletonDialect& dialect) {
 }
 
 Eigen::Vector3d ParseAxis(const YAML::Node& node, const std::string& where) {
-  const std::string text = node.IsScalar() ? node.as<std::string>() : std::string();
+  const std::string text = node.IsScalar() ? node.Scalar() : std::string();
   static const std::pair<const char*, Eigen::Vector3d> kAxes[] = {
       {"+X", Eigen::Vector3d::UnitX()}, {"-X", -Eigen::Vector3d::UnitX()},
       {"+Y", Eigen::Vector3d::UnitY()}, {"-Y", -Eigen::Vector3d::UnitY()},
@@ -35,6 +40,45 @@ Eigen::Vector3d ParseAxis(const YAML::Node& node, const std::string& where) {
   for (const auto& [name, axis] : kAxes)
     if (text == name) return axis;
   throw MotionInputError(where + " = '" + text + "' must be one of +X -X +Y -Y +Z -Z");
+}
+
+// "<path>:<line>" of a node, or the path when it has no mark.
+std::string LineOf(const std::string& path, const YAML::Node& node) {
+  return node.Mark().is_null() ? path : path + ":" + std::to_string(node.Mark().line + 1);
+}
+
+// A mapping key, which must be a plain scalar: `? [a, b]` is YAML but no key of ours.
+std::string ScalarKey(const YAML::Node& key, const std::string& path, const std::string& prefix) {
+  if (!key.IsScalar())
+    throw MotionInputError(LineOf(path, key) + ": " + (prefix.empty() ? "a key" : "a key under " + prefix) +
+                           " must be a plain name, not a sequence or mapping");
+  return key.Scalar();
+}
+
+// The file's text as YAML: a regular file of at most 1 MiB of UTF-8.
+YAML::Node LoadDialectYaml(const std::string& path) {
+  namespace fs = std::filesystem;
+  constexpr std::uintmax_t kMaxDialectBytes = 1 << 20;
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (fs::is_directory(status)) throw MotionInputError(path + ": the dialect file is a directory");
+  if (!fs::is_regular_file(status)) throw MotionInputError(path + ": cannot open the dialect file (no such file)");
+  if (fs::file_size(path, ec) > kMaxDialectBytes)
+    throw MotionInputError(path + ": the dialect file is larger than the cap of 1 MiB");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw MotionInputError(path + ": cannot open the dialect file");
+  std::string text(kMaxDialectBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<size_t>(in.gcount()));
+  if (text.size() > kMaxDialectBytes) throw MotionInputError(path + ": the dialect file is larger than the cap of 1 MiB");
+  if (const size_t bad = FirstInvalidUtf8(text); bad != std::string::npos)
+    throw MotionInputError(path + ":" + std::to_string(1 + std::count(text.begin(), text.begin() + bad, '\n')) +
+                           ": the dialect file is not UTF-8 text");
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw MotionInputError(path + ":" + std::to_string(e.mark.line + 1) + ": YAML error: " + e.msg);
+  }
 }
 
 }  // namespace
@@ -84,13 +128,20 @@ SkeletonDialect DetectDialect(const BvhClip& clip) {
 }
 
 std::array<int, kNumSegments> ResolveSegments(const BvhClip& clip, const SkeletonDialect& dialect) {
+  // the segment each one hangs from (pelvis, chest, head, arms), to say
+  // where in the hierarchy a missing joint was expected
+  constexpr int kProximal[kNumSegments] = {-1, 0, 1, 1, 3, 4, 1, 6, 7};
   std::array<int, kNumSegments> index;
+  for (int s = 0; s < kNumSegments; ++s) index[s] = clip.JointIndex(dialect.joints[s]);
   for (int s = 0; s < kNumSegments; ++s) {
-    index[s] = clip.JointIndex(dialect.joints[s]);
-    if (index[s] < 0) {
-      throw MotionInputError(clip.origin + ": lacks the " + SegmentLabel(s) + " segment (dialect " +
-                             dialect.name + " expects joint '" + dialect.joints[s] + "')");
-    }
+    if (index[s] >= 0) continue;
+    int p = kProximal[s];
+    while (p >= 0 && index[p] < 0) p = kProximal[p];
+    const int line = p >= 0 ? clip.joints[index[p]].line : (clip.joints.empty() ? 1 : clip.joints[0].line);
+    const std::string under = p >= 0 ? " below joint '" + dialect.joints[p] + "' (" + SegmentLabel(p) + ")" : "";
+    throw MotionInputError(clip.origin + ":" + std::to_string(line) + ": lacks the " + SegmentLabel(s) +
+                           " segment (dialect " + dialect.name + " expects a joint '" + dialect.joints[s] + "'" +
+                           under + ")");
   }
   // the arm chains must be parent-to-child: shoulder above elbow above wrist
   for (int side = 0; side < 2; ++side) {
@@ -101,7 +152,8 @@ std::array<int, kNumSegments> ResolveSegments(const BvhClip& clip, const Skeleto
       for (int j = index[base + k]; j >= 0; j = clip.joints[j].parent)
         if (j == index[base + k - 1]) descends = true;
       if (!descends) {
-        throw MotionInputError(clip.origin + ": joint '" + dialect.joints[base + k] + "' (" +
+        throw MotionInputError(clip.origin + ":" + std::to_string(clip.joints[index[base + k]].line) + ": joint '" +
+                               dialect.joints[base + k] + "' (" +
                                SegmentLabel(base + k) + ") is not a descendant of '" +
                                dialect.joints[base + k - 1] + "' (" + SegmentLabel(base + k - 1) + ")");
       }
@@ -111,42 +163,34 @@ std::array<int, kNumSegments> ResolveSegments(const BvhClip& clip, const Skeleto
 }
 
 SkeletonDialect LoadDialectFile(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw MotionInputError(path + ": cannot open the dialect file");
-  } catch (const YAML::Exception& e) {
-    throw MotionInputError(path + ":" + std::to_string(e.mark.line + 1) + ": YAML error: " + e.msg);
-  }
+  const YAML::Node root = LoadDialectYaml(path);
   if (!root.IsMap())
     throw MotionInputError(path + ": a dialect file must be a mapping with 'segments' (and optional 'axes')");
   SkeletonDialect d = CmuDialect();
   d.name = path;
   for (const auto& entry : root) {
-    const std::string key = entry.first.as<std::string>();
+    const std::string key = ScalarKey(entry.first, path, "");
     if (key != "segments" && key != "axes") {
-      throw MotionInputError(path + ":" + std::to_string(entry.first.Mark().line + 1) + ": unknown key '" +
-                             key + "' (expected segments, axes)");
+      throw MotionInputError(LineOf(path, entry.first) + ": unknown key '" + key + "' (expected segments, axes)");
     }
   }
   const YAML::Node segments = root["segments"];
   if (!segments || !segments.IsMap()) throw MotionInputError(path + ": missing 'segments' mapping");
   std::set<std::string> seen;
   for (const auto& entry : segments) {
-    const std::string key = entry.first.as<std::string>();
+    const std::string key = ScalarKey(entry.first, path, "segments.");
     int s = 0;
     while (s < kNumSegments && key != kSegmentNames[s]) ++s;
     if (s == kNumSegments) {
       throw MotionInputError(
-          path + ":" + std::to_string(entry.first.Mark().line + 1) + ": segments." + key +
+          LineOf(path, entry.first) + ": segments." + key +
           " is not a segment (expected pelvis, chest, head, right_upper_arm, right_forearm, "
           "right_hand, left_upper_arm, left_forearm, left_hand)");
     }
-    if (!entry.second.IsScalar() || entry.second.as<std::string>().empty()) {
-      throw MotionInputError(path + ": segments." + key + " must be a joint name");
+    if (!entry.second.IsScalar() || entry.second.Scalar().empty()) {
+      throw MotionInputError(LineOf(path, entry.second) + ": segments." + key + " must be a joint name");
     }
-    d.joints[s] = entry.second.as<std::string>();
+    d.joints[s] = entry.second.Scalar();
     seen.insert(key);
   }
   for (int s = 0; s < kNumSegments; ++s) {
@@ -156,17 +200,20 @@ SkeletonDialect LoadDialectFile(const std::string& path) {
   }
   if (const YAML::Node axes = root["axes"]) {
     if (!axes.IsMap())
-      throw MotionInputError(path + ": 'axes' must be a mapping of pelvis/chest/head to {up, left}");
+      throw MotionInputError(LineOf(path, axes) + ": 'axes' must be a mapping of pelvis/chest/head to {up, left}");
     for (const auto& entry : axes) {
-      const std::string key = entry.first.as<std::string>();
+      const std::string key = ScalarKey(entry.first, path, "axes.");
       int s = 0;
       while (s < kNumTrunkSegments && key != kSegmentNames[s]) ++s;
       if (s == kNumTrunkSegments)
-        throw MotionInputError(path + ": axes." + key +
+        throw MotionInputError(LineOf(path, entry.first) + ": axes." + key +
                                " is not a trunk segment (expected pelvis, chest, head)");
+      if (!entry.second.IsMap())
+        throw MotionInputError(LineOf(path, entry.second) + ": axes." + key +
+                               " must be a mapping {up: AXIS, left: AXIS}");
       for (const auto& axis : entry.second) {
-        const std::string which = axis.first.as<std::string>();
-        const std::string where = path + ": axes." + key + "." + which;
+        const std::string which = ScalarKey(axis.first, path, "axes." + key + ".");
+        const std::string where = LineOf(path, axis.first) + ": axes." + key + "." + which;
         if (which == "up")
           d.up[s] = ParseAxis(axis.second, where);
         else if (which == "left")

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <mutex>
 #include <sstream>
@@ -94,7 +95,9 @@ RobotModel& RobotModel::operator=(RobotModel&&) noexcept = default;
 RobotModel::~RobotModel() = default;
 
 RobotModel RobotModel::Load(const std::string& path) {
-  // a clear message for the most common mistake, before MuJoCo's own
+  // clear messages for the most common mistakes, before MuJoCo's own
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw ModelError(path + ": cannot load MJCF: it is a directory");
   if (!std::ifstream(path).good()) {
     throw ModelError(path + ": cannot load MJCF: file not found or not readable");
   }

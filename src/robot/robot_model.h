@@ -64,6 +64,8 @@ class RobotModel {
   // Actuated hinge joints in model order (CHEST_JOINT0 ... LARM_JOINT6).
   const std::vector<JointInfo>& joints() const { return joints_; }
   int num_joints() const { return static_cast<int>(joints_.size()); }
+  // True when the chest and both wrist-pitch bodies exist (HandPosition's need).
+  bool has_hand_frames() const { return chest_body_ >= 0 && wrist_body_[0] >= 0 && wrist_body_[1] >= 0; }
   // Index into joints() of `name`, or -1.
   int JointIndex(const std::string& name) const;
   // @throws std::out_of_range naming `name` when absent.

@@ -7,6 +7,11 @@ if(TARGET odori)
   target_compile_definitions(cli_exit_codes_test PRIVATE ODORI_BINARY="$<TARGET_FILE:odori>")
   add_dependencies(cli_exit_codes_test odori)
 
+  # every class of bad input of issue 15: exit 2, one message, no .tmp-, <= 512 MB
+  odori_add_test(bad_input_test SOURCES bad_input_test.cc)
+  target_compile_definitions(bad_input_test PRIVATE ODORI_BINARY="$<TARGET_FILE:odori>")
+  add_dependencies(bad_input_test odori)
+
   # smoke: the demo's first second rendered, then re-rendered
   add_test(NAME cli.render_smoke
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_smoke_test.sh $<TARGET_FILE:odori>

@@ -150,7 +150,7 @@ TEST_F(CliExitCodeTest, BrokenModelIsBadInput) {
 TEST_F(CliExitCodeTest, RetargetCommand) {
   Outcome o = RunOdori("retarget " + (dir_ / "absent.bvh").string() + " --out " + (dir_ / "r").string());
   EXPECT_EQ(o.status, kExitBadInput);
-  EXPECT_THAT(o.output, HasSubstr("absent.bvh: cannot read the BVH clip"));
+  EXPECT_THAT(o.output, HasSubstr("absent.bvh:0: cannot read the BVH clip (no such file)"));
   o = RunOdori("retarget builtin:demo --out " + (dir_ / "r").string());
   EXPECT_EQ(o.status, kExitPass) << o.output;
   EXPECT_TRUE(fs::is_regular_file(dir_ / "r" / "reference_raw.csv"));

@@ -45,8 +45,26 @@ std::string ErrorOf(const std::string& text, const std::vector<ConfigOverride>& 
   return "";
 }
 
-TEST(ConfigTest, EmptyConfigGivesDocumentedDefaults) {
-  const ExperimentConfig c = Parse("");
+TEST(ConfigTest, AnEmptyConfigIsAnError) {
+  // an empty file is more likely a mistake than a wish for the demo
+  for (const char* text : {"", "\n\n", "# only a comment\n", "---\n"})
+    EXPECT_THAT(ErrorOf(text), HasSubstr("exp/test.yaml: the config is empty")) << text;
+  EXPECT_THAT(ErrorOf("", {ParseOverride("refine.levels=1")}), HasSubstr("the config is empty"));
+}
+
+TEST(ConfigTest, InputLimits) {
+  EXPECT_THAT(ErrorOf("motion: {duration_s: 1e10}"), HasSubstr("motion.duration_s = 1e10 must be in [0.015, 86400]"));
+  EXPECT_THAT(ErrorOf("motion: {duration_s: 0.001}"), HasSubstr("must be in [0.015, 86400]"));
+  EXPECT_EQ(ErrorOf("motion: {duration_s: 0.015}"), "");
+  EXPECT_THAT(ErrorOf("quick: {duration_s: 1e7}"), HasSubstr("quick.duration_s = 1e7 must be in [0.015, 86400]"));
+  EXPECT_THAT(ErrorOf("motion: {trim_start_s: 1e300}"), HasSubstr("must be in [0, 86400]"));
+  EXPECT_THAT(ErrorOf("description: \"caf\xe9\"\n"), HasSubstr("exp/test.yaml:1: the config is not UTF-8 text"));
+  EXPECT_THAT(ErrorOf("{}", {ParseOverride("description=caf\xe9")}), HasSubstr("is not UTF-8 text"));
+  EXPECT_THAT(ErrorOf("name: x\n" + std::string(1 << 20, '#')), HasSubstr("larger than the cap of 1048576 bytes"));
+}
+
+TEST(ConfigTest, AnEmptyMapGivesDocumentedDefaults) {
+  const ExperimentConfig c = Parse("{}");
   EXPECT_EQ(c.name, "test");
   EXPECT_TRUE(c.expect_pass);
   EXPECT_EQ(c.model, (fs::path(SourceRoot()) / "models/hrp2_upper.xml").lexically_normal().string());
@@ -135,7 +153,7 @@ TEST(ConfigTest, OutOfRangeNamesFileLineKeyValueAndRule) {
             "exp/test.yaml:5: fit.limits.velocity.scale = -0.8 must be in (0, 2]");
   EXPECT_THAT(ErrorOf("fit: {knot_period_s: 0}"), HasSubstr("fit.knot_period_s = 0 must be in (0, 5]"));
   EXPECT_THAT(ErrorOf("refine: {levels: 9}"), HasSubstr("refine.levels = 9 must be an integer in [0, 4]"));
-  EXPECT_THAT(ErrorOf("motion: {trim_start_s: -1}"), HasSubstr("motion.trim_start_s = -1 must be >= 0"));
+  EXPECT_THAT(ErrorOf("motion: {trim_start_s: -1}"), HasSubstr("motion.trim_start_s = -1 must be in [0, 86400]"));
   EXPECT_THAT(ErrorOf("render: {width: 2}"), HasSubstr("render.width = 2 must be an integer in [16, 4096]"));
   EXPECT_THAT(ErrorOf("replay: {stop_threshold: {fraction_of_range: 0}}"),
               HasSubstr("replay.stop_threshold.fraction_of_range = 0 must be in (0, 1]"));
@@ -163,11 +181,11 @@ TEST(ConfigTest, WrongTypesAreRejected) {
 }
 
 TEST(ConfigTest, SelfContactStopsIsABoolDefaultingToTrue) {
-  EXPECT_TRUE(Parse("").replay.self_contact_stops);
+  EXPECT_TRUE(Parse("{}").replay.self_contact_stops);
   EXPECT_TRUE(ReplayOptions().self_contact_stops);
   EXPECT_FALSE(Parse("replay: {self_contact_stops: false}").replay.self_contact_stops);
   EXPECT_TRUE(Parse("replay: {self_collision: false, self_contact_stops: true}").replay.self_contact_stops);
-  EXPECT_FALSE(Parse("", {ParseOverride("replay.self_contact_stops=false")}).replay.self_contact_stops);
+  EXPECT_FALSE(Parse("{}", {ParseOverride("replay.self_contact_stops=false")}).replay.self_contact_stops);
   EXPECT_EQ(ErrorOf("replay:\n  self_contact_stops: sometimes\n"),
             "exp/test.yaml:2: replay.self_contact_stops = sometimes must be true or false");
   EXPECT_THAT(ErrorOf("replay: {self_contact_stops: 1.5}"),
@@ -260,21 +278,21 @@ TEST(OverrideTest, SetsDottedPathsWithYamlValues) {
 }
 
 TEST(OverrideTest, LaterOverridesWin) {
-  const ExperimentConfig c = Parse("", {ParseOverride("refine.levels=1"), ParseOverride("refine.levels=2")});
+  const ExperimentConfig c = Parse("{}", {ParseOverride("refine.levels=1"), ParseOverride("refine.levels=2")});
   EXPECT_EQ(c.refine.levels, 2);
 }
 
 TEST(OverrideTest, UnknownKeyIsAnError) {
-  EXPECT_EQ(ErrorOf("", {ParseOverride("fit.limits.velocity.scal=1")}),
+  EXPECT_EQ(ErrorOf("{}", {ParseOverride("fit.limits.velocity.scal=1")}),
             "exp/test.yaml: --set fit.limits.velocity.scal=1: unknown key fit.limits.velocity.scal (known keys under "
             "fit.limits.velocity: scale, mode)");
-  EXPECT_THAT(ErrorOf("", {ParseOverride("colour=red")}), HasSubstr("--set colour=red: unknown key colour"));
+  EXPECT_THAT(ErrorOf("{}", {ParseOverride("colour=red")}), HasSubstr("--set colour=red: unknown key colour"));
 }
 
 TEST(OverrideTest, BadValuesNameTheSetFlag) {
-  EXPECT_EQ(ErrorOf("", {ParseOverride("fit.knot_period_s=0")}),
+  EXPECT_EQ(ErrorOf("{}", {ParseOverride("fit.knot_period_s=0")}),
             "exp/test.yaml: --set fit.knot_period_s=0: fit.knot_period_s = 0 must be in (0, 5]");
-  EXPECT_THAT(ErrorOf("", {ParseOverride("fit.joints=[a")}), HasSubstr("--set fit.joints=[a: value is not valid YAML"));
+  EXPECT_THAT(ErrorOf("{}", {ParseOverride("fit.joints=[a")}), HasSubstr("--set fit.joints=[a: value is not valid YAML"));
 }
 
 TEST_F(ConfigFileTest, OverridePathsResolveLikeConfigValues) {

@@ -9,6 +9,7 @@ odori_add_test(motion_test
     resample_test.cc
     retarget_test.cc
     skeleton_dialect_test.cc
+    text_encoding_test.cc
     trajectory_csv_test.cc
   LIBS odori::motion odori::robot
   LABELS motion)

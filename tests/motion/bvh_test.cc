@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <string>
 
@@ -247,12 +249,73 @@ TEST(BvhBadInputTest, AbsurdSizesAreCapped) {
   EXPECT_THAT(ErrorOf(values), AllOf(HasSubstr("exceeds the cap of 200000000 values")));
 }
 
+TEST(BvhBadInputTest, FrameTimeOutsideTheCaptureRange) {
+  const std::string rows = "1 2 3 4 5 6 7 8 9\n";
+  for (const char* value : {"1e300", "1e6", "1.5", "1e-300", "0.00009"}) {
+    std::string text = Clip("Frames: 1\n", rows);
+    text.replace(text.find("0.01"), 4, value);
+    EXPECT_THAT(ErrorOf(text), AllOf(HasSubstr("clip.bvh:18:"), HasSubstr("is outside [0.0001, 1] s"))) << value;
+  }
+  for (const char* value : {"0.0001", "1"}) {
+    std::string text = Clip("Frames: 1\n", rows);
+    text.replace(text.find("0.01"), 4, value);
+    EXPECT_EQ(ErrorOf(text), "") << value;
+  }
+}
+
+TEST(BvhBadInputTest, ClipsLongerThanADayAreRefused) {
+  // 100,000 frames of 1 s: the text is short, the clip 27.8 h
+  std::string text = Clip("Frames: 100000\n", "");
+  text.replace(text.find("0.01"), 4, "1");
+  EXPECT_THAT(ErrorOf(text), AllOf(HasSubstr("clip.bvh:18:"), HasSubstr("longer than the cap of 24 h")));
+}
+
+TEST(BvhBadInputTest, AFrameCountTheTextCannotHoldAllocatesOnlyTheText) {
+  // a million frames declared over two rows: refused as truncated after reading what is there
+  EXPECT_THAT(ErrorOf(Clip("Frames: 1000000\n", "1 2 3 4 5 6 7 8 9\n1 2 3 4 5 6 7 8 9\n")),
+              AllOf(HasSubstr("truncated motion"), HasSubstr("after 2 frames")));
+}
+
+TEST(BvhBadInputTest, CrOnlyLineEnds) {
+  std::string text = Clip("Frames: 1\n", "1 2 3 4 5 6 7 8 9\n");
+  std::replace(text.begin(), text.end(), '\n', '\r');
+  EXPECT_THAT(ErrorOf(text), AllOf(HasSubstr("clip.bvh:1:"), HasSubstr("CR-only (classic Mac) line ends")));
+}
+
+TEST(BvhBadInputTest, JointNamesMustBeUtf8) {
+  std::string text = Clip("Frames: 1\n", "1 2 3 4 5 6 7 8 9\n");
+  text.replace(text.find("arm"), 3, "\xe4rm");
+  EXPECT_THAT(ErrorOf(text), AllOf(HasSubstr("clip.bvh:6:"), HasSubstr("not UTF-8")));
+}
+
+TEST(BvhBadInputTest, DirectoriesAndOversizedFiles) {
+  const std::string dir = ::testing::TempDir() + "odori_bvh_dir.bvh";
+  std::filesystem::create_directories(dir);
+  try {
+    ParseBvhFile(dir);
+    ADD_FAILURE() << "a directory parsed";
+  } catch (const MotionInputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("it is a directory"));
+  }
+  const std::string big = ::testing::TempDir() + "odori_big.bvh";
+  std::ofstream(big) << "HIERARCHY\n";
+  std::filesystem::resize_file(big, kBvhMaxFileBytes + 1);  // sparse
+  try {
+    ParseBvhFile(big);
+    ADD_FAILURE() << "an oversized file parsed";
+  } catch (const MotionInputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("more than the cap of 67108864"));
+  }
+  std::filesystem::remove(big);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(BvhBadInputTest, UnreadableFile) {
   try {
     ParseBvhFile("no/such/clip.bvh");
     FAIL() << "expected MotionInputError";
   } catch (const MotionInputError& e) {
-    EXPECT_THAT(e.what(), AllOf(HasSubstr("no/such/clip.bvh"), HasSubstr("cannot open")));
+    EXPECT_THAT(e.what(), AllOf(HasSubstr("no/such/clip.bvh"), HasSubstr("no such file")));
   }
 }
 

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include "motion/retarget.h"
 
 #include <gmock/gmock.h>
@@ -130,8 +131,13 @@ TEST_F(RetargetTest, TrimDropsTheLeadInAndStartsAtZero) {
         }
         return std::string();
       }(),
-      AllOf(HasSubstr("synthetic.bvh"), HasSubstr("trim_start_s = 1"),
-            HasSubstr("not shorter than the clip")));
+      AllOf(HasSubstr("synthetic.bvh"), HasSubstr("trim_start_s = 1 s it leaves 0 samples"),
+            HasSubstr("the fit needs at least 4")));
+  // a trim that leaves 3 samples is as bad: a cubic B-spline fit needs 4
+  options.trim_start_s = 0.295 - 0.01;
+  EXPECT_THROW(Retarget(clip, *robot_, options), MotionInputError);
+  options.trim_start_s = 0.295 - 0.015;
+  EXPECT_EQ(Retarget(clip, *robot_, options).trajectory.num_samples(), 4);
   options.trim_start_s = -0.1;
   EXPECT_THROW(Retarget(clip, *robot_, options), MotionInputError);
 }
@@ -139,12 +145,15 @@ TEST_F(RetargetTest, TrimDropsTheLeadInAndStartsAtZero) {
 TEST_F(RetargetTest, ClipLackingASegmentNamesIt) {
   std::string text = testing::SyntheticHrp2Bvh(RandomPoses(3, 1), 0.01, Eigen::Vector3d::Zero());
   text.replace(text.find("rForeArm"), 8, "rElbowXY");
+  // the line where the missing joint was expected: its parent segment's
+  const long shoulder_line = 1 + std::count(text.begin(), text.begin() + text.find("rShldr"), '\n');
   try {
     Retarget(ParseBvhString(text, "no_forearm.bvh"), *robot_, RetargetOptions());
     FAIL() << "expected MotionInputError";
   } catch (const MotionInputError& e) {
-    EXPECT_THAT(e.what(), AllOf(HasSubstr("no_forearm.bvh"), HasSubstr("lacks the right forearm segment"),
-                                HasSubstr("'rForeArm'")));
+    EXPECT_THAT(e.what(), AllOf(HasSubstr("no_forearm.bvh:" + std::to_string(shoulder_line) + ":"),
+                                HasSubstr("lacks the right forearm segment"), HasSubstr("'rForeArm'"),
+                                HasSubstr("below joint 'rShldr'")));
   }
 }
 

@@ -69,5 +69,19 @@ TEST(SkeletonDialectTest, BadDialectFiles) {
       HasSubstr("no/such.yaml: cannot open"));
 }
 
+TEST(SkeletonDialectTest, NodesOfTheWrongTypeAreNamed) {
+  const std::string all =
+      "segments: {pelvis: a, chest: b, head: c, right_upper_arm: d, right_forearm: e, right_hand: f, "
+      "left_upper_arm: g, left_forearm: h, left_hand: i}\n";
+  EXPECT_THAT(LoadError("? [a, b]\n: 1\n"), AllOf(HasSubstr(":1:"), HasSubstr("a key must be a plain name")));
+  EXPECT_THAT(LoadError("segments:\n  ? {x: 1}\n  : a\n"), HasSubstr("a key under segments. must be a plain name"));
+  EXPECT_THAT(LoadError("segments: {pelvis: [a]}\n"), HasSubstr("segments.pelvis must be a joint name"));
+  EXPECT_THAT(LoadError(all + "axes: {pelvis: [up, left]}\n"),
+              AllOf(HasSubstr(":2:"), HasSubstr("axes.pelvis must be a mapping {up: AXIS, left: AXIS}")));
+  EXPECT_THAT(LoadError(all + "axes: {pelvis: {[up]: +Y}}\n"), HasSubstr("a key under axes.pelvis. must be a plain"));
+  EXPECT_THAT(LoadError(all + "axes: {pelvis: {up: [+Y]}}\n"), HasSubstr("axes.pelvis.up = '' must be one of"));
+  EXPECT_THAT(LoadError("segments: {pelvis: \"caf\xe9\"}\n"), HasSubstr(":1: the dialect file is not UTF-8"));
+}
+
 }  // namespace
 }  // namespace odori
