@@ -307,11 +307,15 @@ Field IntervalsField() {
   const std::string path = "fit.hand.intervals_s";
   Field f;
   f.path = path;
-  f.doc = "time intervals [s] where the hand term (thesis eq. 5.2) is on, a list of [start, end] with "
+  f.doc = "time intervals [s] where the hand term (thesis eq. 5.2) is on, a list of at most 1000 [start, end] with "
           "0 <= start < end; [] = off";
   f.read = [=](const YAML::Node& n, const Context& ctx, ExperimentConfig& c) {
+    constexpr size_t kMaxIntervals = 1000;  // a dance has a handful; each costs a pass over the samples
     const std::string rule = "must be a list of [start, end] pairs with 0 <= start < end [s]";
     if (!n.IsSequence()) Fail(ctx, path, n, rule);
+    if (n.size() > kMaxIntervals)
+      throw ConfigError(Where(ctx, path, n) + ": " + path + " has " + std::to_string(n.size()) +
+                        " intervals, more than the cap of 1000");
     std::vector<std::pair<double, double>> values;
     for (const YAML::Node& item : n) {
       if (!item.IsSequence() || item.size() != 2) Fail(ctx, path, n, rule);

@@ -61,6 +61,9 @@ TEST(ConfigTest, InputLimits) {
   EXPECT_THAT(ErrorOf("description: \"caf\xe9\"\n"), HasSubstr("exp/test.yaml:1: the config is not UTF-8 text"));
   EXPECT_THAT(ErrorOf("{}", {ParseOverride("description=caf\xe9")}), HasSubstr("is not UTF-8 text"));
   EXPECT_THAT(ErrorOf("name: x\n" + std::string(1 << 20, '#')), HasSubstr("larger than the cap of 1048576 bytes"));
+  std::string intervals = "fit: {hand: {intervals_s: [";
+  for (int i = 0; i < 1001; ++i) intervals += "[" + std::to_string(i) + ", " + std::to_string(i) + ".5], ";
+  EXPECT_THAT(ErrorOf(intervals + "]}}"), HasSubstr("fit.hand.intervals_s has 1001 intervals, more than the cap of 1000"));
 }
 
 TEST(ConfigTest, AnEmptyMapGivesDocumentedDefaults) {

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 #include <gmock/gmock.h>
@@ -202,16 +203,26 @@ TEST(ResultsDirTest, ASecondWriterOfTheSameDirectoryIsRefused) {
   fs::remove_all(root);
 }
 
-TEST(ResultsDirTest, TheLockDiesWithItsProcess) {
-  const fs::path root = Scratch();
-  const fs::path final_dir = root / "demo";
+// Runs `run` of final_dir in a child that `run` kills with SIGKILL (no
+// destructor runs, as in a crash); returns the child's pid once it is gone.
+pid_t KilledRun(const fs::path& final_dir, const std::function<void(ResultsDir&)>& run) {
   const pid_t child = fork();
   if (child == 0) {
     ResultsDir dir(final_dir.string());
-    raise(SIGKILL);  // no destructor runs: the lock file stays, its flock goes
+    run(dir);
+    _exit(0);  // not reached when run kills
   }
-  ASSERT_GT(child, 0);
-  ASSERT_EQ(waitpid(child, nullptr, 0), child);
+  int status = 0;
+  EXPECT_EQ(waitpid(child, &status, 0), child);
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
+  return child;
+}
+
+TEST(ResultsDirTest, TheLockDiesWithItsProcess) {
+  const fs::path root = Scratch();
+  const fs::path final_dir = root / "demo";
+  // the lock file stays, its flock goes with the process
+  const pid_t child = KilledRun(final_dir, [](ResultsDir&) { raise(SIGKILL); });
   EXPECT_TRUE(fs::exists(final_dir.string() + ".lock"));
   WriteRun(final_dir, "after");
   EXPECT_EQ(Read(final_dir / "summary.json"), "after");
@@ -225,17 +236,10 @@ TEST(ResultsDirTest, AKillBetweenTheRenamesKeepsTheOldResults) {
   const fs::path root = Scratch();
   const fs::path final_dir = root / "demo";
   WriteRun(final_dir, "old");
-  const pid_t child = fork();
-  if (child == 0) {
-    ResultsDir dir(final_dir.string());
+  const pid_t child = KilledRun(final_dir, [](ResultsDir& dir) {
     std::ofstream(dir.File("summary.json")) << "new";
     dir.Commit([] { raise(SIGKILL); });
-    _exit(0);
-  }
-  ASSERT_GT(child, 0);
-  int status = 0;
-  ASSERT_EQ(waitpid(child, &status, 0), child);
-  ASSERT_TRUE(WIFSIGNALED(status));
+  });
   // at the crash: the old results complete, aside; the new complete, under the temporary name
   const fs::path aside = final_dir.string() + ".old-" + std::to_string(child);
   EXPECT_FALSE(fs::exists(final_dir));
@@ -257,14 +261,10 @@ TEST(ResultsDirTest, AKillBeforeTheSwapLeavesTheOldInPlace) {
   const fs::path root = Scratch();
   const fs::path final_dir = root / "demo";
   WriteRun(final_dir, "old");
-  const pid_t child = fork();
-  if (child == 0) {
-    ResultsDir dir(final_dir.string());
+  KilledRun(final_dir, [](ResultsDir& dir) {
     std::ofstream(dir.File("summary.json")) << "half";
     raise(SIGKILL);
-  }
-  ASSERT_GT(child, 0);
-  ASSERT_EQ(waitpid(child, nullptr, 0), child);
+  });
   EXPECT_EQ(Read(final_dir / "summary.json"), "old");
   WriteRun(final_dir, "new");
   EXPECT_EQ(Read(final_dir / "summary.json"), "new");
