@@ -12,6 +12,8 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(ODORI_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ODORI_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(ODORI_SANITIZE "Build every target with ASan + UBSan (clang or gcc; scripts/sanitize.sh)" OFF)
+option(ODORI_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang only; implies ODORI_SANITIZE)" OFF)
 
 # Every dependency is a Debian 12 package (scripts/setup.sh installs them).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -31,6 +33,20 @@ target_compile_options(odori_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshado
 # Every library and program finds sources by "folder/file.h" from src/ or the root.
 set(ODORI_SOURCE_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
 add_compile_definitions(ODORI_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+# Sanitizers (issue 15): set before any target so every library, program and
+# test is instrumented. ODORI_FUZZ adds libFuzzer's coverage instrumentation
+# (fuzzer-no-link) to all project code; only the harnesses link the fuzzer.
+if(ODORI_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "ODORI_FUZZ=ON needs clang (CC=clang CXX=clang++), not ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+if(ODORI_SANITIZE OR ODORI_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # One library target per folder, in dependency order (DESIGN.md §2).
 foreach(dir src/spline src/signal src/robot src/motion src/fit src/sim render src/experiment src/cli)
