@@ -3,13 +3,15 @@
 # (ODORI_FUZZ=ON: the same build also holds the libFuzzer harnesses, so CI
 # compiles once for both) and runs ctest there with the sanitizers halting on
 # the first error. Installs clang, the compiler-rt runtimes and llvm (the
-# symbolizer) when missing, like scripts/setup.sh.
+# symbolizer) when missing, like scripts/setup.sh (run that first: it
+# installs the project's own Debian packages).
 #
 # Usage: scripts/sanitize.sh [CTEST_ARGS...]
 #   default CTEST_ARGS: the unit tests, -LE '^(experiments|fuzz)$' -E '^RealClipFitTest[.]'
 #   (too slow under ASan: the experiments label runs whole pipeline configs,
 #   and tests/fit/real_clip_fit_test.cc's four fits of real clips take
-#   160-460 s each, 22 of the suite's 28 CPU minutes; fuzz runs the fuzzers:
+#   70-360 s each under ASan, 880 CPU s, about 8 min at -j 2 on top of the
+#   rest's 4 min; fuzz runs the fuzzers:
 #   ctest --test-dir build-asan -L '^fuzz$').
 #   ODORI_SANITIZE_BUILD_ONLY=1 builds and stops; ODORI_SANITIZE_TARGETS="a b"
 #   builds only those targets (scripts/fuzz.sh); ODORI_JOBS (default 2).

@@ -1,7 +1,7 @@
 // libFuzzer harness: LoadDialectFile on arbitrary text. The loader takes a
 // path, so each input is written to one temporary file per process
-// (/tmp/odori-fuzz-dialect-<pid>.yaml, removed at exit). MotionInputError is
-// the expected rejection; any other exception (a YAML exception included),
+// (/tmp/odori-fuzz-dialect-<pid>.yaml, removed after each input).
+// MotionInputError is the expected rejection; any other exception (a YAML exception included),
 // a sanitizer report or an accepted dialect with bad axes is a finding.
 #include <unistd.h>
 
@@ -9,7 +9,6 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
-#include <cstdlib>
 #include <string>
 
 #include "fuzz_check.h"
@@ -18,19 +17,22 @@
 namespace {
 
 const std::string& TempPath() {
-  static const std::string path = [] {
-    std::string p = "/tmp/odori-fuzz-dialect-" + std::to_string(getpid()) + ".yaml";
-    static std::string for_exit = p;
-    std::atexit([] { std::remove(for_exit.c_str()); });
-    return p;
-  }();
+  static const std::string path = "/tmp/odori-fuzz-dialect-" + std::to_string(getpid()) + ".yaml";
   return path;
 }
+
+// Removes the temporary file when the input is done (libFuzzer may end the
+// process with _Exit, so atexit would leave it behind); only a crash inside
+// the loader leaves it, and libFuzzer saves that input anyway.
+struct RemoveOnExit {
+  ~RemoveOnExit() { std::remove(TempPath().c_str()); }
+};
 
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string& path = TempPath();
+  const RemoveOnExit remove_after_this_input;
   std::FILE* file = std::fopen(path.c_str(), "wb");
   FUZZ_CHECK(file != nullptr, "cannot write %s", path.c_str());
   FUZZ_CHECK(std::fwrite(data, 1, size, file) == size && std::fclose(file) == 0, "cannot write %s", path.c_str());
