@@ -139,9 +139,21 @@ bool ParseChannelName(std::string_view name, BvhChannel* channel) {
   return false;
 }
 
+// An OFFSET or channel value: finite and at most kBvhMaxMagnitude, so that
+// bone lengths and poses stay far from overflow (a 1e200 offset once gave a
+// bone of infinite length and silently meaningless angles).
+double ParseValue(const Scanner& scanner, const Token& token, const std::string& what) {
+  const double value = ParseNumber(scanner, token, what);
+  if (std::abs(value) > kBvhMaxMagnitude) {
+    scanner.Fail(token.line, "value " + Quote(token.text) + " for " + what +
+                                 " exceeds 1e6 in magnitude (no capture is that large: a corrupt file?)");
+  }
+  return value;
+}
+
 Eigen::Vector3d ParseOffset(Scanner& scanner, const std::string& what) {
   Eigen::Vector3d offset;
-  for (int i = 0; i < 3; ++i) offset[i] = ParseNumber(scanner, scanner.Next(), what);
+  for (int i = 0; i < 3; ++i) offset[i] = ParseValue(scanner, scanner.Next(), what);
   return offset;
 }
 
@@ -368,8 +380,8 @@ void ParseMotion(Scanner& scanner, BvhClip* clip) {
       }
       if (in_frame == 0) frame_line = token.line;
       const double value =
-          ParseNumber(scanner, token,
-                      "channel " + std::to_string(in_frame + 1) + " of frame " + std::to_string(frame + 1));
+          ParseValue(scanner, token,
+                     "channel " + std::to_string(in_frame + 1) + " of frame " + std::to_string(frame + 1));
       if (frame >= rows) throw std::logic_error(clip->origin + ": BVH rows outgrew the bound of the text left");
       clip->motion(frame, in_frame) = value;
       if (++in_frame == channels) {

@@ -23,6 +23,9 @@ inline constexpr long long kBvhMaxValues = 200000000;  // frames x channels
 // (30x the longest shared clip). The parser holds the text and the values,
 // which a frame count checked against the text left bounds to 4x the text.
 inline constexpr long long kBvhMaxFileBytes = 64LL << 20;
+// OFFSETs and channel values are at most 1e6 in magnitude (1 km in mm,
+// 2778 turns in degrees).
+inline constexpr double kBvhMaxMagnitude = 1e6;
 // Frame Time range [s]: 10 kHz to 1 Hz, every capture system there is.
 inline constexpr double kBvhMinFrameTime = 1e-4;
 inline constexpr double kBvhMaxFrameTime = 1.0;

@@ -63,14 +63,15 @@ YAML::Node LoadDialectYaml(const std::string& path) {
   const fs::file_status status = fs::status(path, ec);
   if (fs::is_directory(status)) throw MotionInputError(path + ": the dialect file is a directory");
   if (!fs::is_regular_file(status)) throw MotionInputError(path + ": cannot open the dialect file (no such file)");
-  if (fs::file_size(path, ec) > kMaxDialectBytes)
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec || size > kMaxDialectBytes)
     throw MotionInputError(path + ": the dialect file is larger than the cap of 1 MiB");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw MotionInputError(path + ": cannot open the dialect file");
-  std::string text(kMaxDialectBytes + 1, '\0');
+  std::string text(static_cast<size_t>(size) + 1, '\0');  // bounded: one byte tells a file that grew
   in.read(text.data(), static_cast<std::streamsize>(text.size()));
   text.resize(static_cast<size_t>(in.gcount()));
-  if (text.size() > kMaxDialectBytes) throw MotionInputError(path + ": the dialect file is larger than the cap of 1 MiB");
+  if (text.size() > size) throw MotionInputError(path + ": the dialect file grew while it was read");
   if (const size_t bad = FirstInvalidUtf8(text); bad != std::string::npos)
     throw MotionInputError(path + ":" + std::to_string(1 + std::count(text.begin(), text.begin() + bad, '\n')) +
                            ": the dialect file is not UTF-8 text");

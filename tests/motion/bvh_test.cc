@@ -276,6 +276,15 @@ TEST(BvhBadInputTest, AFrameCountTheTextCannotHoldAllocatesOnlyTheText) {
               AllOf(HasSubstr("truncated motion"), HasSubstr("after 2 frames")));
 }
 
+TEST(BvhBadInputTest, ValuesBeyondAnyCapture) {
+  std::string offset = Clip("Frames: 1\n", "1 2 3 4 5 6 7 8 9\n");
+  offset.replace(offset.find("OFFSET 1 2 3") + 7, 1, "1e200");
+  EXPECT_THAT(ErrorOf(offset), AllOf(HasSubstr("clip.bvh:8:"), HasSubstr("exceeds 1e6 in magnitude")));
+  EXPECT_THAT(ErrorOf(Clip("Frames: 1\n", "1 2 3 4 5 6 7 8 -2e6\n")),
+              AllOf(HasSubstr("clip.bvh:19:"), HasSubstr("channel 9 of frame 1 exceeds 1e6")));
+  EXPECT_EQ(ErrorOf(Clip("Frames: 1\n", "1 2 3 4 5 6 7 8 1e6\n")), "");
+}
+
 TEST(BvhBadInputTest, CrOnlyLineEnds) {
   std::string text = Clip("Frames: 1\n", "1 2 3 4 5 6 7 8 9\n");
   std::replace(text.begin(), text.end(), '\n', '\r');
