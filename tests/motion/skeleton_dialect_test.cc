@@ -1,5 +1,7 @@
 #include "motion/skeleton_dialect.h"
 
+#include <unistd.h>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -13,7 +15,8 @@ using ::testing::AllOf;
 using ::testing::HasSubstr;
 
 std::string LoadError(const std::string& yaml) {
-  const std::string path = ::testing::TempDir() + "/odori_bad_dialect.yaml";
+  // one file per process: ctest runs the tests of this file side by side
+  const std::string path = ::testing::TempDir() + "/odori_bad_dialect_" + std::to_string(::getpid()) + ".yaml";
   std::ofstream(path) << yaml;
   std::string message;
   try {
