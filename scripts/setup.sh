@@ -10,6 +10,8 @@ packages=(
   libosmesa6-dev libyaml-cpp-dev nlohmann-json3-dev libpng-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   ffmpeg python3-matplotlib python3-numpy
+  chromium
+  slurm-wlm munge
 )
 
 # install only what is missing, so a set-up machine makes no apt calls

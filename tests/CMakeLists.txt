@@ -15,7 +15,7 @@ function(odori_add_test name)
     PROPERTIES LABELS "${arg_LABELS}")
 endfunction()
 
-foreach(dir spline signal robot motion fit sim render experiment cli fuzz)
+foreach(dir spline signal robot motion fit sim render experiment cli fuzz browser sweep)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -27,9 +27,12 @@ endforeach()
 if(odori_experiment_ready)
   add_library(odori_experiment
     commands.cc
+    export_command.cc
+    hrpsys_pattern.cc
     human_skeleton.cc
     pipeline.cc
     plots.cc
+    report_html.cc
     result_files.cc
     retarget_report.cc
     servo_torque_caps.cc

@@ -9,4 +9,10 @@ if(TARGET odori_experiment)
     SOURCES spline_json_test.cc result_files_test.cc summary_test.cc plots_test.cc pipeline_test.cc
       servo_torque_caps_test.cc human_skeleton_test.cc demo_collision_test.cc
     LIBS odori::experiment)
+
+  # odori export: hrpsys patterns and CSV from a results directory (issue 16)
+  odori_add_test(export_test SOURCES export_test.cc LIBS odori::experiment)
+
+  # report.html and index.html (issue 16); the browser test is tests/browser/
+  odori_add_test(report_html_test SOURCES report_html_test.cc LIBS odori::experiment)
 endif()

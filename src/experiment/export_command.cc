@@ -1,0 +1,1 @@
+#include "experiment/export_command.h"

@@ -1,0 +1,1 @@
+#include "experiment/hrpsys_pattern.h"

@@ -1,0 +1,1 @@
+#include "experiment/report_html.h"

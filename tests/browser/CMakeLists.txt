@@ -1,0 +1,1 @@
+# Headless chromium checks of report.html and index.html (issue 16).
