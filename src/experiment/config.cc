@@ -15,6 +15,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "experiment/number_format.h"
+#include "experiment/yaml_text.h"
 #include "motion/joint_trajectory.h"
 #include "motion/text_encoding.h"
 
@@ -37,14 +38,7 @@ struct Context {
   std::vector<std::pair<std::string, std::string>> overrides;  // key, "--set key=value"
 };
 
-std::string FlowText(const YAML::Node& node) {
-  if (!node.IsDefined() || node.IsNull()) return "null";
-  if (node.IsScalar()) return node.Scalar();
-  YAML::Emitter out;
-  out.SetNullFormat(YAML::LowerNull);
-  out << YAML::Flow << node;
-  return out.c_str();
-}
+std::string FlowText(const YAML::Node& node) { return YamlFlowText(node); }
 
 std::string Where(const Context& ctx, const std::string& path, const YAML::Node& node) {
   // the last --set covering this key wins, as it did when applied
@@ -624,13 +618,7 @@ ExperimentConfig ParseConfig(const std::string& yaml_text, const std::string& or
                       std::to_string(bad) + " breaks it)");
   }
   // parse the file: syntax errors carry their line
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::ParserException& e) {
-    throw ConfigError(origin + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
-                      ": YAML syntax error: " + e.msg);
-  }
+  YAML::Node root = ParseYamlText(yaml_text, origin);
   if (root.IsNull() || !root.IsDefined())
     throw ConfigError(origin + ": the config is empty (it needs at least a key; the demo is `motion: {source: " +
                       kBuiltinDemo + "}`)");
@@ -669,20 +657,25 @@ ExperimentConfig ParseConfig(const std::string& yaml_text, const std::string& or
   return config;
 }
 
-ExperimentConfig LoadConfig(const std::string& path, const std::vector<ConfigOverride>& overrides) {
+std::string ReadConfigText(const std::string& path, const std::string& what) {
   const std::string why = NotARegularFile(path);
-  if (!why.empty()) throw ConfigError(path + ": cannot read the experiment config (" + why + ")");
+  if (!why.empty()) throw ConfigError(path + ": cannot read the " + what + " (" + why + ")");
   std::error_code ec;
   if (fs::file_size(path, ec) > kMaxConfigBytes)
     throw ConfigError(path + ": the config is larger than the cap of " + std::to_string(kMaxConfigBytes) +
-                      " bytes (1 MiB); is it a config?");
+                      " bytes (1 MiB); is it " + (what == "experiment config" ? "a config" : "the " + what) + "?");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path + ": cannot read the experiment config (" + std::strerror(errno) + ")");
+  if (!in) throw ConfigError(path + ": cannot read the " + what + " (" + std::strerror(errno) + ")");
   std::string text(kMaxConfigBytes + 1, '\0');  // bounded: the size may change after the check
   in.read(text.data(), static_cast<std::streamsize>(text.size()));
   text.resize(static_cast<size_t>(in.gcount()));
   if (text.size() > kMaxConfigBytes)
     throw ConfigError(path + ": the config is larger than the cap of " + std::to_string(kMaxConfigBytes) + " bytes");
+  return text;
+}
+
+ExperimentConfig LoadConfig(const std::string& path, const std::vector<ConfigOverride>& overrides) {
+  const std::string text = ReadConfigText(path, "experiment config");
   const std::string dir = fs::absolute(path).parent_path().string();
   return ParseConfig(text, path, dir, overrides);
 }

@@ -89,6 +89,10 @@ ConfigOverride ParseOverride(const std::string& text);
 // wrong type, NaN/inf, out of range, an unknown --set key).
 ExperimentConfig LoadConfig(const std::string& path, const std::vector<ConfigOverride>& overrides = {});
 
+// The text of a config-like file (a regular file of at most 1 MiB), read
+// bounded; `what` names it in messages. @throws ConfigError naming `path`.
+std::string ReadConfigText(const std::string& path, const std::string& what);
+
 // The same from YAML text; `origin` names it in messages and `base_dir`
 // is where its relative paths resolve.
 ExperimentConfig ParseConfig(const std::string& yaml_text, const std::string& origin, const std::string& base_dir,

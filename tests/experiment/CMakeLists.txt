@@ -12,6 +12,10 @@ if(TARGET odori_experiment)
 
   # odori export: hrpsys patterns and CSV from a results directory (issue 16)
   odori_add_test(export_test SOURCES export_test.cc LIBS odori::experiment)
+  if(TARGET odori)
+    target_compile_definitions(export_test PRIVATE ODORI_BINARY="$<TARGET_FILE:odori>")
+    add_dependencies(export_test odori)
+  endif()
 
   # report.html and index.html (issue 16); the browser test is tests/browser/
   odori_add_test(report_html_test SOURCES report_html_test.cc LIBS odori::experiment)
