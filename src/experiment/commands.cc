@@ -8,6 +8,7 @@
 
 #include "experiment/config.h"
 #include "experiment/csv_table.h"
+#include "experiment/report_html.h"
 #include "experiment/result_files.h"
 #include "experiment/results_dir.h"
 #include "experiment/retarget_report.h"
@@ -80,7 +81,9 @@ int RunRenderCommand(const RenderCommandOptions& options) {
   if (options.camera) render.camera = *options.camera;
   if (options.width) render.width = *options.width;
   if (options.height) render.height = *options.height;
-  return RenderReplay(input, render, dir.string()).frames;
+  const int frames = RenderReplay(input, render, dir.string()).frames;
+  WriteReportHtml(dir.string());  // the page shows the new video and contact sheet
+  return frames;
 }
 
 }  // namespace odori

@@ -9,4 +9,7 @@ namespace odori {
 // Shortest round-trip text of `value`; "nan", "inf", "-inf" when not finite.
 std::string FormatNumber(double value);
 
+// `value` with `digits` decimals (printf %.*f), for tables read by people.
+std::string FormatFixed(double value, int digits);
+
 }  // namespace odori

@@ -14,6 +14,7 @@
 #include "experiment/human_skeleton.h"
 #include "experiment/plots.h"
 #include "experiment/progress.h"
+#include "experiment/report_html.h"
 #include "experiment/result_files.h"
 #include "experiment/results_dir.h"
 #include "experiment/results_index.h"
@@ -225,6 +226,7 @@ RunOutcome RunExperiment(const ExperimentConfig& config, const RunOptions& optio
   record.timings_s[record.timings_s.size() - 2].second = Since(t);
   record.timings_s.back().second = Since(start);
   WriteText(dir.File("summary.json"), SummaryJson(record));
+  WriteReportHtml(dir.temp_path());  // reads the final summary; part of the renamed directory
 
   // complete: rename into place, then the index across runs
   dir.Commit();
@@ -235,6 +237,7 @@ RunOutcome RunExperiment(const ExperimentConfig& config, const RunOptions& optio
   if (options.write_index) {
     const fs::path parent = fs::path(dir.final_path()).parent_path();
     outcome.index_path = WriteResultsIndex(parent.empty() ? "." : parent.string());
+    WriteResultsIndexHtml(parent.empty() ? "." : parent.string());
   }
   if (progress) progress->Finish(std::string("verdict ") + (record.pass ? "pass" : "fail") + ", results in " + outcome.results_dir);
   return outcome;

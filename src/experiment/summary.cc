@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "experiment/number_format.h"
 #include "sim/stop_rule.h"
 
 namespace odori {
@@ -22,11 +23,7 @@ Json Check(const LimitCheck& c) {
 
 Json Ratio(const LimitCheck& c) { return c.enabled ? Json(c.ratio) : Json(nullptr); }
 
-std::string Fixed(double v, int digits) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), "%.*f", digits, v);
-  return buffer;
-}
+std::string Fixed(double v, int digits) { return FormatFixed(v, digits); }
 
 }  // namespace
 
