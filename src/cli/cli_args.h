@@ -4,6 +4,9 @@
 //   odori retarget CLIP.bvh --out DIR [--trim S] [--model MJCF]
 //   odori render RESULTS_DIR [--camera NAME] [--width W --height H]
 //   odori model-info MJCF
+//   odori export RESULTS_DIR --format hrpsys|csv --out DIR [--force]
+//   odori sweep SWEEP.yaml [--backend local|slurm] [-j N] [--dry-run] [--collect]
+//               [--out DIR] [--set key=value]... [--no-render] [--quick]
 //   odori --help | odori help [COMMAND]
 #pragma once
 
@@ -22,7 +25,9 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-enum class Command { kHelp, kRun, kRetarget, kRender, kModelInfo };
+enum class Command { kHelp, kRun, kRetarget, kRender, kModelInfo, kExport, kSweep };
+
+enum class SweepBackend { kLocal, kSlurm };
 
 struct CliArgs {
   Command command = Command::kHelp;
@@ -36,6 +41,12 @@ struct CliArgs {
   std::optional<std::string> model;       // retarget --model MJCF
   std::optional<std::string> camera;      // render --camera NAME
   std::optional<int> width, height;       // render --width W --height H [px]
+  std::string format;                     // export --format hrpsys|csv
+  bool force = false;                     // export --force
+  SweepBackend backend = SweepBackend::kLocal;  // sweep --backend
+  std::optional<int> jobs;                // sweep -j N / --jobs N (local backend)
+  bool dry_run = false;                   // sweep --dry-run (slurm: print the script)
+  bool collect = false;                   // sweep --collect (gather finished cells)
 };
 
 // Parses the arguments after the program name. @throws UsageError naming

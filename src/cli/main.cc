@@ -12,10 +12,13 @@
 #include "experiment/commands.h"
 #include "experiment/config.h"
 #include "experiment/csv_table.h"
+#include "experiment/export_command.h"
 #include "experiment/pipeline.h"
 #include "experiment/plots.h"
 #include "experiment/results_dir.h"
 #include "experiment/spline_json.h"
+#include "experiment/sweep_command.h"
+#include "experiment/sweep_slurm.h"
 #include "motion/retarget.h"
 #include "motion/text_encoding.h"
 #include "render/render_replay.h"
@@ -75,6 +78,44 @@ int Dispatch(const CliArgs& cli) {
       std::cerr << "odori: rendered " << frames << " frames into " << options.results_dir << "\n";
       return kExitPass;
     }
+    case Command::kExport: {
+      ExportCommandOptions options;
+      options.results_dir = cli.target;
+      options.format = cli.format;
+      options.out_dir = *cli.out;
+      options.force = cli.force;
+      const ExportOutcome outcome = RunExportCommand(options);
+      for (const std::string& reason : outcome.reasons)
+        std::cerr << "odori: " << (outcome.exported ? "warning: exported although " : "refused: ") << reason << "\n";
+      if (!outcome.exported) {
+        std::cerr << "odori: refused: " << cli.target << " is not a passing, certified run; --force exports it anyway\n";
+        return kExitFail;
+      }
+      for (const std::string& file : outcome.files) std::cout << file << "\n";
+      return kExitPass;
+    }
+    case Command::kSweep: {
+      SweepCommandOptions options;
+      options.sweep_file = cli.target;
+      options.out_dir = cli.out;
+      options.slurm = cli.backend == SweepBackend::kSlurm;
+      options.jobs = cli.jobs.value_or(0);
+      options.dry_run = cli.dry_run;
+      options.collect = cli.collect;
+      options.quick = cli.quick;
+      options.no_render = cli.no_render;
+      options.overrides = cli.overrides;
+      options.log = &std::cerr;
+      options.out = &std::cout;
+      const SweepOutcome outcome = RunSweepCommand(options);
+      if (outcome.collected) {
+        std::cerr << "odori: sweep: " << outcome.verdicts << " of " << outcome.cells << " cells have a verdict ("
+                  << outcome.passed << " pass), " << outcome.not_run << " without (see sweep.csv), "
+                  << outcome.skipped << " were finished before\n";
+        std::cout << outcome.folder << "\n";
+      }
+      return outcome.exit_status();
+    }
     case Command::kModelInfo:
       PrintJointTable(RobotModel::Load(cli.target), std::cout);
       return kExitPass;
@@ -117,6 +158,8 @@ int main(int argc, char** argv) {
                 e.exit_status() == kExitBadInput ? "render config error"
                                                  : "internal error (render: the OSMesa context, ffmpeg or the disk failed)",
                 e.what());
+  } catch (const SlurmError& e) {
+    return fail(kExitInternal, "internal error (slurm: sbatch failed)", e.what());
   } catch (const PlotError& e) {
     return fail(kExitInternal, "internal error (plots: /usr/bin/python3 with matplotlib failed)", e.what());
   } catch (const std::bad_alloc&) {

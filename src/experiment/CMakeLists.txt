@@ -2,12 +2,17 @@
 # only yaml-cpp, nlohmann_json and the stage headers (no stage libraries), so
 # it builds and tests while the stages are still being written.
 add_library(odori_experiment_config
+  atomic_file.cc
   config.cc
   csv_table.cc
+  html_text.cc
   number_format.cc
   progress.cc
+  report_html.cc
   results_dir.cc
   results_index.cc
+  run_digest.cc
+  yaml_text.cc
 )
 add_library(odori::experiment_config ALIAS odori_experiment_config)
 target_include_directories(odori_experiment_config PUBLIC ${ODORI_SOURCE_ROOT}/src ${ODORI_SOURCE_ROOT})
@@ -30,14 +35,21 @@ if(odori_experiment_ready)
     export_command.cc
     hrpsys_pattern.cc
     human_skeleton.cc
+    joint_order.cc
     pipeline.cc
     plots.cc
-    report_html.cc
     result_files.cc
     retarget_report.cc
     servo_torque_caps.cc
     spline_json.cc
+    subprocess.cc
     summary.cc
+    sweep_cells.cc
+    sweep_command.cc
+    sweep_local.cc
+    sweep_report.cc
+    sweep_slurm.cc
+    sweep_spec.cc
   )
   add_library(odori::experiment ALIAS odori_experiment)
   target_include_directories(odori_experiment PUBLIC ${ODORI_SOURCE_ROOT}/src ${ODORI_SOURCE_ROOT})

@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace odori {
 
@@ -20,5 +21,9 @@ inline constexpr char kPythonProgram[] = "/usr/bin/python3";
 // reference_raw.csv, reference.csv, dynamics.csv, replay.csv).
 // @throws PlotError with python's stderr when it exits non-zero.
 void RunPlots(const std::string& results_dir, const std::string& script = "");
+
+// Runs `/usr/bin/python3 args...` with its output in `log` (removed after).
+// @throws PlotError naming `what`, with the output, when it exits non-zero.
+void RunPythonScript(const std::vector<std::string>& args, const std::string& log, const std::string& what);
 
 }  // namespace odori

@@ -128,6 +128,18 @@ int TakeLock(const std::string& path, const std::string& final_dir) {
 
 }  // namespace
 
+DirLock::DirLock(const std::string& dir) {
+  fs::path path = fs::path(dir).lexically_normal();
+  if (path.filename().empty()) path = path.parent_path();
+  path_ = path.string() + ".lock";
+  fd_ = TakeLock(path_, path.string());
+}
+
+DirLock::~DirLock() {
+  ::unlink(path_.c_str());  // while still holding it: see TakeLock's inode check
+  ::close(fd_);
+}
+
 ResultsDir::ResultsDir(const std::string& final_dir) {
   fs::path final_path = fs::path(final_dir).lexically_normal();
   if (final_path.filename().empty()) final_path = final_path.parent_path();  // "results/x/" -> "results/x"

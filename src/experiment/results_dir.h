@@ -31,6 +31,21 @@ class OutputDirError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// `<dir>.lock` held under flock(2) for this object's life, as ResultsDir
+// holds it: a second writer of `dir` fails at once naming the first's pid.
+class DirLock {
+ public:
+  // @throws OutputDirError when another process holds the lock.
+  explicit DirLock(const std::string& dir);
+  ~DirLock();
+  DirLock(const DirLock&) = delete;
+  DirLock& operator=(const DirLock&) = delete;
+
+ private:
+  std::string path_;
+  int fd_ = -1;
+};
+
 class ResultsDir {
  public:
   // Takes `<final_dir>.lock`, checks that final_dir may be replaced, puts

@@ -21,6 +21,7 @@ if(TARGET odori)
 
   # CI servo checks: every experiment config, --quick --no-render (label experiments)
   file(GLOB_RECURSE odori_experiment_configs CONFIGURE_DEPENDS ${ODORI_SOURCE_ROOT}/experiments/*.yaml)
+  list(FILTER odori_experiment_configs EXCLUDE REGEX "/experiments/sweeps/")  # sweeps, not run configs
   list(SORT odori_experiment_configs)
   foreach(config ${odori_experiment_configs})
     file(RELATIVE_PATH rel ${ODORI_SOURCE_ROOT} ${config})

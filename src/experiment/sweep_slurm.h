@@ -1,0 +1,31 @@
+// The Slurm backend of `odori sweep`: one sbatch job array, one task per
+// cell still to run. Each task runs its cell's `odori run` with the output
+// in logs/<cell>.log and writes logs/<cell>.exit as the local pool does, so
+// `odori sweep SWEEP.yaml --collect` reads both backends alike. The sweep
+// folder and the odori binary must be on a file system every node sees.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "experiment/sweep_local.h"
+
+namespace odori {
+
+// A failure of the Slurm tools (sbatch missing or refusing the job): not
+// the user's input, exit 3 with sbatch's own message.
+class SlurmError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The sbatch script for `list` (array index k runs list[k]). `job_name` is
+// the sweep's name; each task asks for one CPU.
+std::string SlurmScript(const SweepFolder& folder, const std::string& job_name, const std::vector<LocalJob>& list);
+
+// Writes `script` to slurm/sweep.sbatch, marks every cell started, submits
+// it with `sbatch --parsable` (found on PATH) and writes slurm/job_id.
+// Returns the job id. @throws SlurmError with sbatch's output.
+std::string SubmitSlurm(const SweepFolder& folder, const std::string& script, const std::vector<LocalJob>& list);
+
+}  // namespace odori
