@@ -145,7 +145,6 @@ ResultsDir::ResultsDir(const std::string& final_dir) {
   if (final_path.filename().empty()) final_path = final_path.parent_path();  // "results/x/" -> "results/x"
   final_ = final_path.string();
   temp_ = final_ + ".tmp-" + std::to_string(static_cast<long>(getpid()));
-  lock_path_ = final_ + ".lock";
   CheckReplaceable(final_path);  // before touching anything, also the parents
 
   std::error_code ec;
@@ -156,7 +155,7 @@ ResultsDir::ResultsDir(const std::string& final_dir) {
                            Quoted(final_path.parent_path()) + ": " +
                            (ec ? ec.message() : std::string("a path component is not a directory")));
   }
-  lock_fd_ = TakeLock(lock_path_, final_);
+  lock_.emplace(final_);
   RecoverDeadRuns(final_path);
   CheckReplaceable(final_path);  // what a recovered run put back is odori's, but check under the lock
 
@@ -172,10 +171,6 @@ ResultsDir::ResultsDir(const std::string& final_dir) {
 ResultsDir::~ResultsDir() {
   std::error_code ec;
   if (!committed_) fs::remove_all(temp_, ec);
-  if (lock_fd_ >= 0) {
-    ::unlink(lock_path_.c_str());  // while still holding it: see TakeLock's inode check
-    ::close(lock_fd_);
-  }
 }
 
 std::string ResultsDir::File(const std::string& name) const { return (fs::path(temp_) / name).string(); }

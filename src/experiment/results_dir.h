@@ -16,6 +16,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -75,8 +76,7 @@ class ResultsDir {
  private:
   std::string final_;
   std::string temp_;
-  std::string lock_path_;
-  int lock_fd_ = -1;
+  std::optional<DirLock> lock_;  // released after the destructor removed temp_
   bool committed_ = false;
 };
 
