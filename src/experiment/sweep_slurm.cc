@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "experiment/results_dir.h"
 #include "experiment/subprocess.h"
 
 namespace odori {
@@ -34,6 +35,10 @@ std::string Trimmed(const std::string& text) {
 
 std::string SlurmScript(const SweepFolder& folder, const std::string& job_name, const std::vector<LocalJob>& list) {
   const std::string logs = (fs::path(folder.path()) / "logs").string();
+  // sbatch reads #SBATCH lines unquoted, and % starts its filename patterns
+  if (logs.find_first_of(" \t\n%") != std::string::npos)
+    throw OutputDirError("'" + folder.path() + "': the Slurm backend needs a sweep folder path without spaces or %" +
+                         " (sbatch's --output line cannot quote it); choose another --out");
   std::ostringstream s;
   s << "#!/bin/bash\n"
     << "# odori sweep " << job_name << ": one array task per cell; written by odori sweep --backend slurm.\n"

@@ -20,7 +20,8 @@ class SlurmError : public std::runtime_error {
 };
 
 // The sbatch script for `list` (array index k runs list[k]). `job_name` is
-// the sweep's name; each task asks for one CPU.
+// the sweep's name; each task asks for one CPU. @throws OutputDirError when
+// the folder's path has a space or % (sbatch cannot quote its --output).
 std::string SlurmScript(const SweepFolder& folder, const std::string& job_name, const std::vector<LocalJob>& list);
 
 // Writes `script` to slurm/sweep.sbatch, marks every cell started, submits

@@ -228,6 +228,9 @@ TEST_F(SweepTest, SlurmScriptIsValidBashWithOneTaskPerCell) {
   const fs::path path = dir_ / "t.sbatch";
   std::ofstream(path) << script;
   EXPECT_EQ(std::system(("bash -n " + path.string()).c_str()), 0);
+  const SweepFolder spaced = SweepFolder::Open((dir_ / "a b").string(), SweepFolder::Mode::kCheckOnly);
+  EXPECT_THAT([&] { SlurmScript(spaced, "grid", jobs); },
+              ThrowsMessage<OutputDirError>(HasSubstr("needs a sweep folder path without spaces")));
 }
 
 }  // namespace
