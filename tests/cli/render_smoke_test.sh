@@ -11,15 +11,19 @@ status=$?
 fail() { echo "render_smoke_test: $*" >&2; exit 1; }
 [ "$status" -le 1 ] || fail "odori run exited $status"
 for f in summary.json spline.json reference.csv replay.csv config.resolved.yaml video.mp4 contact_sheet.png \
-         frames/000000.png plots/RARM_JOINT0.png; do
+         frames/000000.png plots/RARM_JOINT0.png report.html; do
   [ -s "$out/$f" ] || fail "$out/$f is missing or empty"
 done
 ls "$out".tmp-* >/dev/null 2>&1 && fail "a temporary directory was left behind"
 frames=$(ls "$out/frames" | wc -l)
 [ "$frames" -ge 10 ] || fail "only $frames frames for 1 s at 10 fps"
-# the re-render: another camera and size, no refit
+grep -q '<video id="video" src="video.mp4"' "$out/report.html" || fail "report.html does not show the video"
+[ -s "$(dirname "$out")/index.html" ] || fail "no index.html beside the results directory"
+# the re-render: another camera and size, no refit; it rewrites report.html
+rm "$out/report.html"
 "$odori" render "$out" --camera side --width 160 --height 120 || fail "odori render exited $?"
 [ -s "$out/video.mp4" ] || fail "odori render left no video.mp4"
+grep -q '<video id="video" src="video.mp4"' "$out/report.html" || fail "odori render did not rewrite report.html"
 /usr/bin/python3 - "$out/frames/000000.png" <<'PY' || fail "re-rendered frame has the wrong size"
 import struct, sys
 with open(sys.argv[1], "rb") as f:
