@@ -45,6 +45,12 @@ SweepOutcome RunSweepCommand(const SweepCommandOptions& options) {
   std::optional<DirLock> lock;
   if (!options.dry_run) lock.emplace(folder.path());  // one sweep writes a folder at a time
 
+  // a job of this folder still on the cluster would run the same cells twice
+  if (!options.dry_run && !options.collect)
+    if (const std::string job = ActiveSlurmJob(folder); !job.empty())
+      throw OutputDirError("'" + folder.path() + "': Slurm job " + job + " of this sweep is still queued or running; " +
+                           "wait for it (squeue -j " + job + ") or cancel it (scancel " + job + "), then rerun");
+
   const std::string program = ThisProgram();
   std::vector<std::vector<std::string>> commands;
   std::vector<LocalJob> todo;

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "experiment/atomic_file.h"
 #include "experiment/results_dir.h"
 #include "experiment/subprocess.h"
 
@@ -62,6 +63,21 @@ std::string SlurmScript(const SweepFolder& folder, const std::string& job_name, 
     << "echo \"$code\" >\"$logs/$cell.exit.tmp-$$\" && mv -f \"$logs/$cell.exit.tmp-$$\" \"$logs/$cell.exit\"\n"
     << "exit \"$code\"\n";
   return s.str();
+}
+
+std::string ActiveSlurmJob(const SweepFolder& folder) {
+  const fs::path dir = fs::path(folder.path()) / "slurm";
+  const std::string id = Trimmed(ReadSmallFile((dir / "job_id").string()));
+  const std::string squeue = FindOnPath("squeue");
+  if (id.empty() || squeue.empty()) return "";
+  // squeue -h -j ID prints the job's pending or running tasks; an ended job
+  // prints nothing (or fails as an unknown id once slurmctld forgot it)
+  const std::string log = (dir / "squeue.log").string();
+  const int code = WaitFor(SpawnLogged({squeue, "-h", "-j", id}, log));
+  const std::string output = Trimmed(ReadLogTail(log));
+  std::error_code ec;
+  fs::remove(log, ec);
+  return code == 0 && !output.empty() ? id : "";
 }
 
 std::string SubmitSlurm(const SweepFolder& folder, const std::string& script, const std::vector<LocalJob>& list) {

@@ -24,6 +24,10 @@ class SlurmError : public std::runtime_error {
 // the folder's path has a space or % (sbatch cannot quote its --output).
 std::string SlurmScript(const SweepFolder& folder, const std::string& job_name, const std::vector<LocalJob>& list);
 
+// The id in slurm/job_id when that job is still queued or running (squeue
+// lists it), else "". Without squeue on PATH nothing can be running: "".
+std::string ActiveSlurmJob(const SweepFolder& folder);
+
 // Writes `script` to slurm/sweep.sbatch, marks every cell started, submits
 // it with `sbatch --parsable` (found on PATH) and writes slurm/job_id.
 // Returns the job id. @throws SlurmError with sbatch's output.

@@ -7,7 +7,8 @@
 #     gathers them: 4 verdicts and 4 recorded errors (exit 1);
 #  3. a cell run by Slurm gives the same spline.json bytes as the same
 #     `odori run` on this machine;
-#  4. a resubmission sends only the 4 cells without a verdict.
+#  4. while the job runs, a second run of its cells is refused (exit 2);
+#     after it, a resubmission sends only the 4 cells without a verdict.
 # Usage: slurm_sweep_test.sh ODORI SCRATCH_DIR   (run from the source root)
 set -uo pipefail
 odori=$(realpath "$1")
@@ -45,6 +46,18 @@ wait_for_job() {
 cat "$scratch/submit.err"
 job=$(cat "$out/slurm/job_id")
 grep -q "submitted Slurm job $job (8 of 8 cells" "$scratch/submit.err" || fail "submission message"
+# while the job is on the cluster, no second run of its cells: exit 2 naming the job
+if [ -n "$(squeue -h -j "$job")" ]; then
+  "$odori" sweep tests/sweep/tiny_grid.yaml --backend slurm "${flags[@]}" --out "$out" 2>"$scratch/busy.err"
+  code=$?
+  [ "$code" -eq 2 ] && grep -q "Slurm job $job of this sweep is still queued or running" "$scratch/busy.err" \
+    || { cat "$scratch/busy.err"; fail "a resubmission during job $job: exit $code, expected 2 naming the job"; }
+  "$odori" sweep tests/sweep/tiny_grid.yaml -j 2 "${flags[@]}" --out "$out" 2>"$scratch/busy.err"
+  [ $? -eq 2 ] || { cat "$scratch/busy.err"; fail "a local run during job $job was not refused"; }
+  [ "$(cat "$out/slurm/job_id")" = "$job" ] || fail "the refused resubmission replaced the job id"
+else
+  fail "job $job (8 cells of seconds each) ended before the busy check: squeue does not see it"
+fi
 wait_for_job "$job"
 "$odori" sweep tests/sweep/tiny_grid.yaml --collect "${flags[@]}" --out "$out" 2>"$scratch/collect.err"
 code=$?
