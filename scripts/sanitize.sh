@@ -21,18 +21,9 @@ root=$(pwd)
 build=build-asan
 jobs=${ODORI_JOBS:-2}
 
-# install only what is missing, so a set-up machine makes no apt calls
-packages=(clang libclang-rt-14-dev llvm cmake pkg-config)
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  echo "sanitize: installing ${missing[*]}"
-  export DEBIAN_FRONTEND=noninteractive
-  apt-get update -qq
-  apt-get install -y -qq --no-install-recommends "${missing[@]}"
-fi
+# the compiler and tools of the sanitized build, installed when missing
+source scripts/install_missing.sh
+install_missing sanitize clang libclang-rt-14-dev llvm cmake pkg-config
 
 # the sanitizers' run-time settings, also for the test discovery at build time
 export ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:check_initialization_order=1

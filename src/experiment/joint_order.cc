@@ -14,9 +14,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string At(const std::string& origin, const YAML::Node& node) { return YamlWhere(origin, node); }
-std::string Flow(const YAML::Node& node) { return YamlFlowText(node); }
-
 // The keys of `map` (checked scalar, unique, known), in file order.
 void CheckKeys(const YAML::Node& map, const std::string& origin, const std::string& where,
                const std::vector<std::string>& known) {
@@ -25,19 +22,19 @@ void CheckKeys(const YAML::Node& map, const std::string& origin, const std::stri
   std::map<std::string, int> seen;  // key -> line
   for (const auto& item : map) {
     const YAML::Node key = item.first;
-    if (!key.IsScalar()) throw ConfigError(At(origin, key) + ": " + where + ": keys must be names (known: " + known_text + ")");
+    if (!key.IsScalar()) throw ConfigError(YamlWhere(origin, key) + ": " + where + ": keys must be names (known: " + known_text + ")");
     const std::string name = key.Scalar();
     const std::string path = where.empty() ? name : where + "." + name;
     if (std::find(known.begin(), known.end(), name) == known.end())
-      throw ConfigError(At(origin, key) + ": " + path + " is an unknown key (known: " + known_text + ")");
+      throw ConfigError(YamlWhere(origin, key) + ": " + path + " is an unknown key (known: " + known_text + ")");
     const int line = key.Mark().line + 1;
     if (!seen.emplace(name, line).second)
-      throw ConfigError(At(origin, key) + ": " + path + " appears twice (first on line " + std::to_string(seen[name]) +
+      throw ConfigError(YamlWhere(origin, key) + ": " + path + " appears twice (first on line " + std::to_string(seen[name]) +
                         ")");
   }
   for (const std::string& k : known)
     if (!map[k].IsDefined())
-      throw ConfigError(At(origin, map) + ": " + (where.empty() ? k : where + "." + k) + " is missing (keys: " +
+      throw ConfigError(YamlWhere(origin, map) + ": " + (where.empty() ? k : where + "." + k) + " is missing (keys: " +
                         known_text + ")");
 }
 
@@ -52,7 +49,7 @@ double ReadNumber(const YAML::Node& node, const std::string& origin, const std::
     }
   }
   if (!ok || !std::isfinite(value))
-    throw ConfigError(At(origin, node) + ": " + path + " = " + Flow(node) + " must be a finite number " + unit);
+    throw ConfigError(YamlWhere(origin, node) + ": " + path + " = " + YamlFlowText(node) + " must be a finite number " + unit);
   return value;
 }
 
@@ -73,38 +70,38 @@ JointOrder ParseJointOrder(const std::string& yaml_text, const std::string& orig
   CheckKeys(root, origin, "", {"robot", "num_joints", "joints"});
   JointOrder order;
   order.origin = origin;
-  if (!root["robot"].IsScalar()) throw ConfigError(At(origin, root["robot"]) + ": robot = " + Flow(root["robot"]) + " must be text");
+  if (!root["robot"].IsScalar()) throw ConfigError(YamlWhere(origin, root["robot"]) + ": robot = " + YamlFlowText(root["robot"]) + " must be text");
   order.robot = root["robot"].Scalar();
   const double count = ReadNumber(root["num_joints"], origin, "num_joints", "(the robot model's joint count)");
   if (count < 1 || count != std::floor(count))
-    throw ConfigError(At(origin, root["num_joints"]) + ": num_joints = " + Flow(root["num_joints"]) +
+    throw ConfigError(YamlWhere(origin, root["num_joints"]) + ": num_joints = " + YamlFlowText(root["num_joints"]) +
                       " must be a positive integer (the robot model's joint count)");
 
   // joints: [{name, pose_rad}], names unique
   const YAML::Node joints = root["joints"];
   if (!joints.IsSequence() || joints.size() == 0)
-    throw ConfigError(At(origin, joints) + ": joints must be a non-empty list of {name, pose_rad}");
+    throw ConfigError(YamlWhere(origin, joints) + ": joints must be a non-empty list of {name, pose_rad}");
   for (size_t i = 0; i < joints.size(); ++i) {
     const YAML::Node entry = joints[i];
     const std::string where = "joints[" + std::to_string(i) + "]";
-    if (!entry.IsMap()) throw ConfigError(At(origin, entry) + ": " + where + " = " + Flow(entry) + " must be {name, pose_rad}");
+    if (!entry.IsMap()) throw ConfigError(YamlWhere(origin, entry) + ": " + where + " = " + YamlFlowText(entry) + " must be {name, pose_rad}");
     CheckKeys(entry, origin, where, {"name", "pose_rad"});
     JointPose joint;
     joint.line = entry.Mark().line + 1;
     const YAML::Node name = entry["name"];
     if (!name.IsScalar() || !std::regex_match(name.Scalar(), std::regex("[A-Za-z0-9_]+")))
-      throw ConfigError(At(origin, name) + ": " + where + ".name = " + Flow(name) + " must be a joint name [A-Za-z0-9_]+");
+      throw ConfigError(YamlWhere(origin, name) + ": " + where + ".name = " + YamlFlowText(name) + " must be a joint name [A-Za-z0-9_]+");
     joint.name = name.Scalar();
     joint.pose_rad = ReadNumber(entry["pose_rad"], origin, where + ".pose_rad", "[rad]");
     const int earlier = order.Index(joint.name);
     if (earlier >= 0)
-      throw ConfigError(At(origin, name) + ": " + where + ".name = " + joint.name + " is listed twice (first on line " +
+      throw ConfigError(YamlWhere(origin, name) + ": " + where + ".name = " + joint.name + " is listed twice (first on line " +
                         std::to_string(order.joints[static_cast<size_t>(earlier)].line) +
                         "); every joint appears once");
     order.joints.push_back(joint);
   }
   if (static_cast<double>(order.joints.size()) != count)
-    throw ConfigError(At(origin, root["num_joints"]) + ": num_joints = " + Flow(root["num_joints"]) + " but joints lists " +
+    throw ConfigError(YamlWhere(origin, root["num_joints"]) + ": num_joints = " + YamlFlowText(root["num_joints"]) + " but joints lists " +
                       std::to_string(order.joints.size()) +
                       " (a .pos line must hold exactly the robot model's joints; one is missing or extra)");
   return order;

@@ -16,8 +16,6 @@ namespace fs = std::filesystem;
   throw ConfigError(YamlWhere(origin, node) + ": " + message);
 }
 
-std::string Flow(const YAML::Node& node) { return YamlFlowText(node); }
-
 std::string Scalar(const std::string& origin, const YAML::Node& node, const std::string& key) {
   if (!node.IsScalar()) Fail(origin, node, key + " must be a string");
   return node.Scalar();
@@ -56,7 +54,7 @@ SweepSpec ParseSweepSpec(const std::string& yaml_text, const std::string& origin
   spec.name = fs::path(origin).stem().string();
   bool has_experiments = false;
   for (const auto& entry : root) {
-    const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : Flow(entry.first);
+    const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : YamlFlowText(entry.first);
     const YAML::Node& value = entry.second;
     if (key == "name") {
       spec.name = Scalar(origin, value, "name");
@@ -82,7 +80,7 @@ SweepSpec ParseSweepSpec(const std::string& yaml_text, const std::string& origin
           Fail(origin, axis.second, "grid." + a.key + " must be a non-empty list of values");
         std::set<std::string> seen;
         for (const YAML::Node& v : axis.second) {
-          a.values.push_back(Flow(v));
+          a.values.push_back(YamlFlowText(v));
           if (!seen.insert(a.values.back()).second)
             Fail(origin, v, "grid." + a.key + ": the value " + a.values.back() + " is listed twice");
         }
@@ -90,7 +88,7 @@ SweepSpec ParseSweepSpec(const std::string& yaml_text, const std::string& origin
       }
     } else if (key == "set") {
       if (!value.IsMap()) Fail(origin, value, "set must be a map of config key: value");
-      for (const auto& s : value) spec.set.push_back({Scalar(origin, s.first, "set key"), Flow(s.second)});
+      for (const auto& s : value) spec.set.push_back({Scalar(origin, s.first, "set key"), YamlFlowText(s.second)});
     } else {
       Fail(origin, entry.first, "unknown key " + key + " (known keys: name, description, experiments, grid, set)");
     }
