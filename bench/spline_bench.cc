@@ -132,7 +132,7 @@ int RefineReport(bool torque, int outer) {
     }
     std::printf("  refinement extra time %.2f s; final certified %s\n",
                 std::chrono::duration<double>(t2 - t1).count(), refined.fit.certificate.all_met ? "yes" : "NO");
-    for (const std::string& v : refined.fit.certificate.violations) std::printf("    %s\n", v.c_str());
+    for (const odori::Violation& v : refined.fit.certificate.violations) std::printf("    %s\n", odori::ViolationText(v).c_str());
     std::fflush(stdout);
   }
   return 0;

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <string>
 
-#include "render/render_replay.h"
+#include "render/render_error.h"
 
 namespace odori {
 

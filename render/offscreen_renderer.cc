@@ -9,7 +9,7 @@
 #include "render/contact_highlight.h"
 #include "render/ghost_geoms.h"
 #include "render/osmesa_context.h"
-#include "render/render_replay.h"
+#include "render/render_error.h"
 
 namespace odori {
 namespace {

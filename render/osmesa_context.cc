@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "render/render_replay.h"
+#include "render/render_error.h"
 
 namespace odori {
 

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <memory>
 
-#include "render/render_replay.h"
+#include "render/render_error.h"
 
 namespace odori {
 namespace {

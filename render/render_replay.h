@@ -4,30 +4,12 @@
 
 #include <Eigen/Core>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "render/render_error.h"
+
 namespace odori {
-
-// Rendering failed (no OSMesa, ffmpeg failing, unknown camera). kind() says
-// which exit status applies; no half-written video is left.
-enum class RenderErrorKind {
-  kInternal,  // the machine cannot render or encode (OSMesa, ffmpeg, disk): exit 3
-  kBadInput,  // the config or the input is wrong (camera, size, shapes): exit 2
-};
-
-class RenderError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;  // kInternal
-  RenderError(RenderErrorKind kind, const std::string& message) : std::runtime_error(message), kind_(kind) {}
-  RenderErrorKind kind() const { return kind_; }
-  // The CLI's exit status for this error (DESIGN.md §3): 2 bad input, 3 internal.
-  int exit_status() const { return kind_ == RenderErrorKind::kBadInput ? 2 : 3; }
-
- private:
-  RenderErrorKind kind_ = RenderErrorKind::kInternal;
-};
 
 struct RenderOptions {
   int width = 640;

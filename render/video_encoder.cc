@@ -14,7 +14,7 @@
 #include <sstream>
 #include <vector>
 
-#include "render/render_replay.h"
+#include "render/render_error.h"
 
 namespace odori {
 namespace {

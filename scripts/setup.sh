@@ -9,6 +9,7 @@ packages=(
   libmujoco-dev libqhull-dev libceres-dev libeigen3-dev
   libosmesa6-dev libyaml-cpp-dev nlohmann-json3-dev libpng-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  coinor-libipopt-dev
   ffmpeg python3-matplotlib python3-numpy
   chromium
   slurm-wlm munge

@@ -15,14 +15,15 @@
 #include <string>
 #include <vector>
 
+#include "base/error.h"
 #include "experiment/config.h"
 
 namespace odori {
 
 // A malformed command line (exit status 2); the message names the argument.
-class UsageError : public std::runtime_error {
+class UsageError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  explicit UsageError(const std::string& message) : InputError("usage", message) {}
 };
 
 enum class Command { kHelp, kRun, kRetarget, kRender, kModelInfo, kExport, kSweep };

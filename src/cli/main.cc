@@ -11,27 +11,16 @@
 #include "cli/cli_args.h"
 #include "experiment/commands.h"
 #include "experiment/config.h"
-#include "experiment/csv_table.h"
+#include "experiment/error_report.h"
 #include "experiment/export_command.h"
 #include "experiment/pipeline.h"
-#include "experiment/plots.h"
-#include "experiment/results_dir.h"
-#include "experiment/spline_json.h"
 #include "experiment/sweep_command.h"
-#include "experiment/sweep_slurm.h"
-#include "motion/retarget.h"
-#include "motion/text_encoding.h"
-#include "render/render_replay.h"
-#include "robot/joint_table_report.h"
-#include "robot/robot_model.h"
 
 namespace odori {
 namespace {
 
 constexpr int kExitPass = 0;
 constexpr int kExitFail = 1;
-constexpr int kExitBadInput = 2;
-constexpr int kExitInternal = 3;
 
 int Run(const CliArgs& cli) {
   ExperimentConfig config = LoadConfig(cli.target, cli.overrides);
@@ -117,7 +106,7 @@ int Dispatch(const CliArgs& cli) {
       return outcome.exit_status();
     }
     case Command::kModelInfo:
-      PrintJointTable(RobotModel::Load(cli.target), std::cout);
+      RunModelInfoCommand(cli.target, std::cout);
       return kExitPass;
   }
   return kExitInternal;
@@ -129,44 +118,10 @@ int Dispatch(const CliArgs& cli) {
 int main(int argc, char** argv) {
   using namespace odori;
   std::vector<std::string> args(argv + 1, argv + argc);
-  // one message on stderr, the exit status says which kind of failure; the
-  // message may quote input bytes, which must not reach the terminal raw
-  auto fail = [](int status, const std::string& kind, const std::string& message) {
-    std::cerr << "odori: " << kind << ": " << EscapeForTerminal(message) << "\n";
-    return status;
-  };
-  // exit 3 is odori's own failure or a missing tool, never the user's input
-  const std::string kBug = "internal error (a bug in odori, not in your input; please report it with the command)";
   try {
     return Dispatch(ParseCliArgs(args));
-  } catch (const UsageError& e) {
-    return fail(kExitBadInput, "usage", e.what());
-  } catch (const ConfigError& e) {
-    return fail(kExitBadInput, "config error", e.what());
-  } catch (const ModelError& e) {
-    return fail(kExitBadInput, "model error", e.what());
-  } catch (const MotionInputError& e) {
-    return fail(kExitBadInput, "motion input error", e.what());
-  } catch (const OutputDirError& e) {
-    return fail(kExitBadInput, "output error", e.what());
-  } catch (const CsvError& e) {
-    return fail(kExitBadInput, "input error", e.what());
-  } catch (const SplineFormatError& e) {
-    return fail(kExitBadInput, "input error", e.what());
-  } catch (const RenderError& e) {
-    return fail(e.exit_status(),
-                e.exit_status() == kExitBadInput ? "render config error"
-                                                 : "internal error (render: the OSMesa context, ffmpeg or the disk failed)",
-                e.what());
-  } catch (const SlurmError& e) {
-    return fail(kExitInternal, "internal error (slurm: sbatch failed)", e.what());
-  } catch (const PlotError& e) {
-    return fail(kExitInternal, "internal error (plots: /usr/bin/python3 with matplotlib failed)", e.what());
-  } catch (const std::bad_alloc&) {
-    return fail(kExitInternal, kBug, "out of memory (an input limit let too much through)");
-  } catch (const std::exception& e) {
-    return fail(kExitInternal, kBug, e.what());
   } catch (...) {
-    return fail(kExitInternal, kBug, "unknown exception");
+    // one message on stderr; the exit status says which kind of failure
+    return ReportError(std::current_exception(), std::cerr);
   }
 }

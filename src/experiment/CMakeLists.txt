@@ -5,6 +5,7 @@ add_library(odori_experiment_config
   atomic_file.cc
   config.cc
   csv_table.cc
+  error_report.cc
   html_text.cc
   number_format.cc
   progress.cc

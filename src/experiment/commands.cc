@@ -15,6 +15,7 @@
 #include "motion/retarget.h"
 #include "motion/text_encoding.h"
 #include "render/render_replay.h"
+#include "robot/joint_table_report.h"
 #include "robot/robot_model.h"
 
 namespace odori {
@@ -84,6 +85,10 @@ int RunRenderCommand(const RenderCommandOptions& options) {
   const int frames = RenderReplay(input, render, dir.string()).frames;
   WriteReportHtml(dir.string());  // the page shows the new video and contact sheet
   return frames;
+}
+
+void RunModelInfoCommand(const std::string& model_path, std::ostream& out) {
+  PrintJointTable(RobotModel::Load(model_path), out);
 }
 
 }  // namespace odori

@@ -1,8 +1,9 @@
-// The `odori retarget` and `odori render` commands (the CLI parses, these do
+// The `odori retarget`, `odori render` and `odori model-info` commands (the CLI parses, these do
 // the work). Errors are exceptions mapped to exit codes by the CLI.
 #pragma once
 
 #include <optional>
+#include <ostream>
 #include <string>
 
 namespace odori {
@@ -29,5 +30,9 @@ struct RenderCommandOptions {
 // Returns the frame count. @throws ConfigError / CsvError (bad results
 // directory), RenderError.
 int RunRenderCommand(const RenderCommandOptions& options);
+
+// Prints the joint table of the MJCF model at `model_path` (names, ranges,
+// velocity and effort limits, gains) to `out`. @throws ModelError.
+void RunModelInfoCommand(const std::string& model_path, std::ostream& out);
 
 }  // namespace odori

@@ -55,25 +55,8 @@ std::string Where(const Context& ctx, const std::string& path, const YAML::Node&
   throw ConfigError(Where(ctx, path, node) + ": " + path + " = " + FlowText(node) + " " + rule);
 }
 
-// A closed/open interval rule, printed like "(0, 2]" or "> 0".
-struct Range {
-  double lo = -kInf, hi = kInf;
-  bool lo_open = false, hi_open = false;
-  bool Contains(double v) const {
-    if (lo_open ? !(v > lo) : !(v >= lo)) return false;
-    if (hi_open ? !(v < hi) : !(v <= hi)) return false;
-    return true;
-  }
-  std::string Text() const {
-    if (hi == kInf && lo == -kInf) return "must be finite";
-    if (hi == kInf) return std::string("must be ") + (lo_open ? "> " : ">= ") + FormatNumber(lo);
-    if (lo == -kInf) return std::string("must be ") + (hi_open ? "< " : "<= ") + FormatNumber(hi);
-    return std::string("must be in ") + (lo_open ? "(" : "[") + FormatNumber(lo) + ", " + FormatNumber(hi) +
-           (hi_open ? ")" : "]");
-  }
-};
-Range Positive(double hi = kInf) { return Range{0.0, hi, true, false}; }
-Range NonNegative(double hi = kInf) { return Range{0.0, hi, false, false}; }
+// A closed/open interval rule (fit/value_rule.h), printed like "(0, 2]" or "> 0".
+using Range = ValueRule;
 
 double ReadDouble(const YAML::Node& node, const Context& ctx, const std::string& path, const Range& range) {
   if (!node.IsScalar()) Fail(ctx, path, node, "must be a number");
@@ -411,29 +394,33 @@ const std::vector<Field>& Fields() {
     v.push_back(DoubleField("motion.hand_opening_rad", [](auto& c) -> auto& { return c.motion.hand_opening_rad; },
                             Range{-1.0, 1.0}, "the hands (JOINT6) are held at this angle [rad]"));
     v.push_back(EnumField<SolverKind>("fit.solver", [](auto& c) -> auto& { return c.fit.solver; },
-                                      {{"alm", SolverKind::kAlm}, {"thesis", SolverKind::kThesis}, {"none", SolverKind::kNone}},
-                                      "alm = augmented Lagrangian over Ceres, thesis = the thesis's per-period "
+                                      {{"alm", SolverKind::kAlm}, {"ipopt", SolverKind::kIpopt}, {"thesis", SolverKind::kThesis}, {"none", SolverKind::kNone}},
+                                      "alm = augmented Lagrangian over Ceres, ipopt = IPOPT's interior point on the same problem, thesis = the thesis's per-period "
                                       "projection (ch. 5.2), none = raw retargeted motion (negative control)"));
-    v.push_back(DoubleField("fit.knot_period_s", [](auto& c) -> auto& { return c.fit.knot_period_s; }, Positive(5.0),
+    v.push_back(DoubleField("fit.knot_period_s", [](auto& c) -> auto& { return c.fit.knot_period_s; }, FitOptionRuleOf("fit.knot_period_s"),
                             "knot period T of the level-0 spline [s]"));
     v.push_back(StringListField("fit.joints", [](auto& c) -> auto& { return c.fit.joints; },
                                 "joints optimized; [] = every joint but the hands (JOINT6)"));
     v.push_back(OptionalDoubleField("fit.limits.angle_buffer_rad",
-                                    [](auto& c) -> auto& { return c.fit.limits.angle_buffer_rad; }, NonNegative(0.5),
+                                    [](auto& c) -> auto& { return c.fit.limits.angle_buffer_rad; },
+                                    FitOptionRuleOf("fit.limits.angle_buffer_rad"),
                                     "control points kept inside [lower + buffer, upper - buffer] [rad]; null = no angle limit"));
     v.push_back(OptionalDoubleField("fit.limits.velocity.scale",
-                                    [](auto& c) -> auto& { return c.fit.limits.velocity_scale; }, Positive(2.0),
+                                    [](auto& c) -> auto& { return c.fit.limits.velocity_scale; },
+                                    FitOptionRuleOf("fit.limits.velocity.scale"),
                                     "|q̇| <= scale x the model's velocity limit; null = no velocity limit"));
     v.push_back(EnumField<VelocityMode>("fit.limits.velocity.mode", [](auto& c) -> auto& { return c.fit.limits.velocity_mode; },
                                         {{"exact", VelocityMode::kExact}, {"thesis", VelocityMode::kThesis}},
                                         "exact = true span peak; thesis = begin and middle of each span only (peak <= 1.25x)"));
     v.push_back(OptionalDoubleField("fit.limits.acceleration.limit",
-                                    [](auto& c) -> auto& { return c.fit.limits.acceleration_limit; }, Positive(),
+                                    [](auto& c) -> auto& { return c.fit.limits.acceleration_limit; },
+                                    FitOptionRuleOf("fit.limits.acceleration.limit"),
                                     "|q̈| <= limit for every joint [rad/s^2]; null = no acceleration limit"));
     v.push_back(OptionalDoubleField("fit.limits.torque.scale", [](auto& c) -> auto& { return c.fit.limits.torque_scale; },
-                                    Positive(10.0), "|τ| <= scale x the model's effort limit, τ by mj_inverse; null = no torque limit"));
+                                    FitOptionRuleOf("fit.limits.torque.scale"), "|τ| <= scale x the model's effort limit, τ by mj_inverse; null = no torque limit"));
     v.push_back(OptionalDoubleField("fit.limits.torque.servo_error_fraction",
-                                    [](auto& c) -> auto& { return c.fit.limits.servo_error_fraction; }, Positive(1.0),
+                                    [](auto& c) -> auto& { return c.fit.limits.servo_error_fraction; },
+                                    FitOptionRuleOf("fit.limits.torque.servo_error_fraction"),
                                     "caps each joint's torque limit at fraction x kp x the replay's stop threshold, the torque "
                                     "the PD servo delivers within that share of the threshold; null = effort only (thesis)"));
     v.push_back(EnumField<TorqueSamples>("fit.limits.torque.samples",
@@ -442,15 +429,16 @@ const std::vector<Field>& Fields() {
                                          "all = every 200 Hz sample; knots = span starts only, as the thesis did"));
     v.push_back(OptionalDoubleField("fit.limits.collision.margin_m",
                                     [](auto& c) -> auto& { return c.fit.limits.collision_margin_m; },
-                                    NonNegative(kMaxCollisionMargin),
+                                    FitOptionRuleOf("fit.limits.collision.margin_m"),
                                     "every geom pair MuJoCo can collide (contype/conaffinity, parent-child, <exclude>) keeps a "
                                     "signed distance >= margin at every 200 Hz sample [m]; null = no collision limit"));
-    v.push_back(DoubleField("fit.hand.weight", [](auto& c) -> auto& { return c.fit.hand.weight; }, NonNegative(),
+    v.push_back(DoubleField("fit.hand.weight", [](auto& c) -> auto& { return c.fit.hand.weight; }, FitOptionRuleOf("fit.hand.weight"),
                             "w of the hand term, thesis eq. (5.2)"));
     v.push_back(IntervalsField());
-    v.push_back(DoubleField("fit.thesis.del", [](auto& c) -> auto& { return c.fit.thesis.del; }, Positive(1.0),
+    v.push_back(DoubleField("fit.thesis.del", [](auto& c) -> auto& { return c.fit.thesis.del; }, FitOptionRuleOf("fit.thesis.del"),
                             "thesis solver: step of p2 per force-search iteration [rad]"));
-    v.push_back(IntField("fit.thesis.max_allowable", [](auto& c) -> auto& { return c.fit.thesis.max_allowable; }, 1, 100000,
+    v.push_back(IntField("fit.thesis.max_allowable", [](auto& c) -> auto& { return c.fit.thesis.max_allowable; }, static_cast<int>(FitOptionRuleOf("fit.thesis.max_allowable").lo),
+                         static_cast<int>(FitOptionRuleOf("fit.thesis.max_allowable").hi),
                          "thesis solver: iterations allowed with |F| not decreasing (maxAllowable)"));
     v.push_back(IntField("refine.levels", [](auto& c) -> auto& { return c.refine.levels; }, 0, 4,
                          "hierarchical refinement levels (thesis ch. 5.3-5.6); 0 = off"));
@@ -641,6 +629,7 @@ ExperimentConfig ParseConfig(const std::string& yaml_text, const std::string& or
     } catch (const YAML::ParserException& e) {
       throw ConfigError(origin + ": " + text + ": value is not valid YAML: " + e.msg);
     }
+    RequireUtf8Scalars(value, origin + ": " + text, false);
     SetAtPath(root, o.key, value);
     ctx.overrides.emplace_back(o.key, text);
   }
@@ -654,6 +643,12 @@ ExperimentConfig ParseConfig(const std::string& yaml_text, const std::string& or
   if (!CheckName(config.name).empty())
     throw ConfigError(origin + ": name = " + config.name + " " + CheckName(config.name) +
                       " (the default is the file's stem; set name explicitly)");
+  // the fit's own precondition, the same rules each fit.* key was read with
+  try {
+    config.fit.Validate();
+  } catch (const FitOptionError& e) {
+    throw ConfigError(origin + ": " + e.what());
+  }
   return config;
 }
 

@@ -16,6 +16,7 @@
 #include <utility>
 #include <vector>
 
+#include "base/error.h"
 #include "fit/fit_options.h"
 #include "fit/refine.h"
 #include "render/render_replay.h"
@@ -24,9 +25,9 @@
 namespace odori {
 
 // Bad config (file, key, value, rule). Callers map it to exit status 2.
-class ConfigError : public std::runtime_error {
+class ConfigError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  explicit ConfigError(const std::string& message) : InputError("config error", message) {}
 };
 
 inline constexpr char kBuiltinDemo[] = "builtin:demo";

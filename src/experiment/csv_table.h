@@ -9,12 +9,14 @@
 
 #include <Eigen/Core>
 
+#include "base/error.h"
+
 namespace odori {
 
 // A CSV file that cannot be read (names the file, the line and the rule).
-class CsvError : public std::runtime_error {
+class CsvError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  explicit CsvError(const std::string& message) : InputError("input error", message) {}
 };
 
 struct CsvTable {

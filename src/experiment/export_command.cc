@@ -77,8 +77,15 @@ RunSummary ReadSummary(const fs::path& path) {
   const Json& certificate = j["certificate"];
   if (!certificate.contains("all_met") || !certificate["all_met"].is_boolean())
     throw fail("certificate.all_met must be true or false");
-  if (!certificate.contains("violations")) throw fail("certificate.violations is missing (a list of strings)");
-  const std::vector<std::string> violations = strings(certificate["violations"], "certificate.violations");
+  if (!certificate.contains("violations") || !certificate["violations"].is_array())
+    throw fail("certificate.violations must be a list of the certificate's findings");
+  std::vector<std::string> violations;  // their texts
+  for (const Json& v : certificate["violations"]) {
+    if (!v.is_object() || !v.contains("subject") || !v["subject"].is_string() || !v.contains("kind") ||
+        !v["kind"].is_string() || !v.contains("text") || !v["text"].is_string())
+      throw fail("certificate.violations must hold objects with subject, kind and text, has " + v.dump());
+    violations.push_back(v["text"].get<std::string>());
+  }
   if (!j.contains("name") || !j["name"].is_string() ||
       !std::regex_match(j["name"].get<std::string>(), std::regex("[A-Za-z0-9_.-]+")))
     throw fail("name = " + (j.contains("name") ? j["name"].dump() : std::string("(missing)")) +
@@ -88,14 +95,13 @@ RunSummary ReadSummary(const fs::path& path) {
   RunSummary summary;
   summary.name = j["name"].get<std::string>();
   summary.reasons = reasons;
-  auto listed = [&](const std::string& text) {
-    return std::any_of(summary.reasons.begin(), summary.reasons.end(),
-                       [&](const std::string& r) { return r.find(text) != std::string::npos; });
-  };
-  for (const std::string& v : violations)
-    if (!listed(v)) summary.reasons.push_back("limit not certified: " + v);
-  if (!certificate["all_met"].get<bool>() && violations.empty())
-    summary.reasons.push_back("certificate: a limit is not met (certificate.all_met = false)");
+  // a failing verdict already names its reasons; a passing one with findings
+  // contradicts its certificate, whose findings are then the reasons
+  if (j["verdict"] == "pass") {
+    for (const std::string& v : violations) summary.reasons.push_back("limit not certified: " + v);
+    if (!certificate["all_met"].get<bool>() && violations.empty())
+      summary.reasons.push_back("certificate: a limit is not met (certificate.all_met = false)");
+  }
   if (j["verdict"] == "fail" && summary.reasons.empty()) summary.reasons.push_back("verdict: fail");
   return summary;
 }

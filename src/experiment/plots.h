@@ -6,13 +6,15 @@
 #include <string>
 #include <vector>
 
+#include "base/error.h"
+
 namespace odori {
 
 // The plot program failed: the message carries its exit status and stderr.
 // An internal error (exit 3).
-class PlotError : public std::runtime_error {
+class PlotError : public Error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit PlotError(const std::string& message) : Error(kExitInternal, "internal error (plots: /usr/bin/python3 with matplotlib failed)", message) {}
 };
 
 inline constexpr char kPythonProgram[] = "/usr/bin/python3";

@@ -196,7 +196,9 @@ void WriteCertificate(std::ostringstream& out, const Json& summary) {
   if (violations && violations->is_array() && !violations->empty()) {
     out << "<ul class=\"reasons\">\n";
     for (const Json& v : *violations)
-      out << "<li>" << Escape(v.is_string() ? v.get<std::string>() : v.dump()) << "</li>\n";
+      out << "<li>" << Escape(v.is_object() && v.contains("text") && v["text"].is_string() ? v["text"].get<std::string>()
+                                                                                         : v.dump())
+          << "</li>\n";
     out << "</ul>\n";
   }
 

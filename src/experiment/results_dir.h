@@ -20,6 +20,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "base/error.h"
+
 namespace odori {
 
 // The file every results directory holds, so that odori can tell its own.
@@ -27,9 +29,9 @@ inline constexpr const char* kResultsMarker = ".odori-results";
 
 // A results path that odori must not or cannot write: the user's input is
 // at fault (exit 2). The message names the path and the rule.
-class OutputDirError : public std::runtime_error {
+class OutputDirError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  explicit OutputDirError(const std::string& message) : InputError("output error", message) {}
 };
 
 // `<dir>.lock` held under flock(2) for this object's life, as ResultsDir

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "base/error.h"
 #include "spline/cubic_spline.h"
 
 namespace odori {
@@ -16,9 +17,9 @@ namespace odori {
 inline constexpr char kSplineFormat[] = "odori-spline/1";
 
 // A spline.json that does not follow the format (names the file and field).
-class SplineFormatError : public std::runtime_error {
+class SplineFormatError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  explicit SplineFormatError(const std::string& message) : InputError("input error", message) {}
 };
 
 // The JSON text of `spline` (with a trailing newline).

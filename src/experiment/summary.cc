@@ -1,6 +1,7 @@
 #include "experiment/summary.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -21,6 +22,14 @@ Json Check(const LimitCheck& c) {
   return Json{{"peak", c.peak}, {"limit", c.limit}, {"ratio", c.ratio}, {"time_s", c.time_s}, {"met", c.met}};
 }
 
+// A number, or null where it is not finite (JSON has no infinity).
+Json Finite(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
+
+Json ViolationJson(const Violation& v) {
+  return Json{{"subject", v.subject}, {"kind", LimitKindName(v.kind)}, {"peak", v.peak},   {"limit", v.limit},
+              {"ratio", Finite(v.ratio)}, {"time_s", v.time_s},        {"text", ViolationText(v)}};
+}
+
 Json Ratio(const LimitCheck& c) { return c.enabled ? Json(c.ratio) : Json(nullptr); }
 
 std::string Fixed(double v, int digits) { return FormatFixed(v, digits); }
@@ -35,10 +44,10 @@ std::string ClipName(const ExperimentConfig& config) {
 bool Verdict(const FitResult& fit, const ReplayResult& replay, std::vector<std::string>* reasons) {
   std::vector<std::string> why;
   for (const std::string& line : fit.infeasible) why.push_back(line);
-  for (const std::string& line : fit.certificate.violations) {
-    // the fit already lists a violation it could not remove as infeasible
-    if (std::find(fit.infeasible.begin(), fit.infeasible.end(), "infeasible: " + line) == fit.infeasible.end())
-      why.push_back("limit not certified: " + line);
+  for (const Violation& v : fit.certificate.violations) {
+    // the fit already lists a violation its solver missed as infeasible
+    if (std::find(fit.solver_missed.begin(), fit.solver_missed.end(), v) == fit.solver_missed.end())
+      why.push_back("limit not certified: " + ViolationText(v));
   }
   if (!fit.certificate.all_met && fit.certificate.violations.empty()) why.push_back("certificate: a limit is not met");
   if (!replay.completed) {
@@ -142,9 +151,11 @@ std::string SummaryJson(const RunRecord& r) {
   cert_collision["query_radius_m"] = kCertificateQueryRadius;
   cert_collision["pairs"] = pairs;
   j["limits"] = limits;
+  Json violations = Json::array();
+  for (const Violation& v : fit.certificate.violations) violations.push_back(ViolationJson(v));
   j["certificate"] = {{"all_met", fit.certificate.all_met},
                       {"tolerance", kLimitTolerance},
-                      {"violations", fit.certificate.violations},
+                      {"violations", violations},
                       {"joints", cert_joints},
                       {"collision", cert_collision}};
   j["limit_options"] = {{"angle_buffer_rad", Optional(config.fit.limits.angle_buffer_rad)},

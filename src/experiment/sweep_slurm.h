@@ -8,15 +8,16 @@
 #include <string>
 #include <vector>
 
+#include "base/error.h"
 #include "experiment/sweep_local.h"
 
 namespace odori {
 
 // A failure of the Slurm tools (sbatch missing or refusing the job): not
 // the user's input, exit 3 with sbatch's own message.
-class SlurmError : public std::runtime_error {
+class SlurmError : public Error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit SlurmError(const std::string& message) : Error(kExitInternal, "internal error (slurm: sbatch failed)", message) {}
 };
 
 // The sbatch script for `list` (array index k runs list[k]). `job_name` is

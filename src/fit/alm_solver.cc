@@ -371,7 +371,7 @@ class BoundCost : public ceres::SizedCostFunction<2, 1> {
 // The whole problem: data, constraints, multipliers and the callback state.
 class AlmProblem : public ceres::EvaluationCallback {
  public:
-  AlmProblem(const AlmInput& input, const ProblemLayout& layout) : in_(input), layout_(layout) {
+  AlmProblem(const SolverInput& input, const ProblemLayout& layout) : in_(input), layout_(layout) {
     const CubicSpline& s = layout_.start;
     const RobotModel& robot = *in_.robot;
     const FitOptions& opt = *in_.options;
@@ -949,8 +949,8 @@ class AlmProblem : public ceres::EvaluationCallback {
     return static_cast<int>(summary.iterations.size()) - 1;
   }
 
-  AlmOutput Run(std::vector<double> x) {
-    AlmOutput out;
+  SolverOutput Run(std::vector<double> x) {
+    SolverOutput out;
     // start inside the bounds
     for (int v = 0; v < layout_.num_vars; ++v) x[v] = std::clamp(x[v], lower_[v], upper_[v]);
     const bool has_limits = !bound_vars_.empty() || !constraints_.empty() || !torque_rows_.empty() || collision_;
@@ -1071,7 +1071,7 @@ class AlmProblem : public ceres::EvaluationCallback {
   }
 
  private:
-  const AlmInput& in_;
+  const SolverInput& in_;
   const ProblemLayout& layout_;
   double knot_period_s_ = 0.2;
   std::vector<int> robot_index_;
@@ -1119,13 +1119,13 @@ class AlmProblem : public ceres::EvaluationCallback {
 
 }  // namespace
 
-AlmOutput SolveAlm(const AlmInput& input, const ProblemLayout& layout, std::vector<double> x0) {
+SolverOutput SolveAlm(const SolverInput& input, const ProblemLayout& layout, std::vector<double> x0) {
   if (static_cast<int>(x0.size()) != layout.num_vars)
     throw std::invalid_argument("fit: start has " + std::to_string(x0.size()) + " unknowns, layout " +
                                 std::to_string(layout.num_vars));
   AlmProblem problem(input, layout);
   if (layout.num_vars == 0) {
-    AlmOutput out;
+    SolverOutput out;
     out.converged = problem.infeasible().empty();
     out.infeasible = problem.infeasible();
     out.message = "no unknowns";

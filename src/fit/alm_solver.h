@@ -26,6 +26,7 @@
 
 #include "fit/fit_options.h"
 #include "fit/problem_layout.h"
+#include "fit/solver_io.h"
 #include "motion/joint_trajectory.h"
 #include "robot/inverse_dynamics.h"
 #include "robot/robot_model.h"
@@ -35,31 +36,9 @@ namespace odori::fit_internal {
 inline constexpr double kTorqueScreenRatio = 0.7;  // torque samples below this x limit are screened out
 inline constexpr double kKktTolerance = 1e-6;     // inner gradient (inf-norm) accepted as optimal
 
-struct AlmInput {
-  const JointTrajectory* reference = nullptr;
-  const HandTargets* hands = nullptr;  // may be null
-  const RobotModel* robot = nullptr;
-  InverseDynamics* dynamics = nullptr;
-  const FitOptions* options = nullptr;
-  // false: only the angle bounds (an unconstrained fit within the range).
-  bool enforce_limits = true;
-  // true: x0 is a certified spline (refinement), so every limit is in the
-  // problem from the first round; false: x0 is the unconstrained fit.
-  bool warm_start = false;
-};
-
-struct AlmOutput {
-  std::vector<double> x;  // unknowns of the layout
-  int outer_iterations = 0;
-  int inner_iterations = 0;
-  bool converged = false;
-  std::string message;
-  std::vector<std::string> infeasible;  // "infeasible: <joint> at t=<t> s: ..."
-};
-
 // @pre layout.start spans the reference; joints of the layout are the
 // reference's joints (by name) and exist in the robot.
-AlmOutput SolveAlm(const AlmInput& input, const ProblemLayout& layout, std::vector<double> x0);
+SolverOutput SolveAlm(const SolverInput& input, const ProblemLayout& layout, std::vector<double> x0);
 
 // Unconstrained least squares of thesis eq. (5.1) for joint j alone (closed
 // form, sparse normal equations): the unknowns of joint j in layout order.

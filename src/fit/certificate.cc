@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <stdexcept>
 
@@ -13,15 +12,12 @@
 namespace odori {
 namespace {
 
-void Finish(const std::string& joint, const char* what, LimitCheck* check, Certificate* cert) {
+void Finish(const std::string& joint, LimitKind kind, LimitCheck* check, Certificate* cert) {
   check->ratio = check->limit > 0.0 ? check->peak / check->limit : std::numeric_limits<double>::infinity();
   check->met = !check->enabled || check->ratio <= 1.0 + kLimitTolerance;
   if (check->met) return;
   cert->all_met = false;
-  char buf[160];
-  std::snprintf(buf, sizeof(buf), "%s %s %.9gx limit at t=%.3f s", joint.c_str(), what, check->ratio,
-                check->time_s);
-  cert->violations.push_back(buf);
+  cert->violations.push_back(Violation{joint, kind, check->peak, check->limit, check->ratio, check->time_s});
 }
 
 constexpr double kFinestBisection = 1e-4;  // [s]: the between-samples bound stops refining here
@@ -101,14 +97,13 @@ void CertifyCollision(const CubicSpline& spline, const RobotModel& robot, const 
     if (!pc.met) {
       cc.met = false;
       cert->all_met = false;
-      char buf[200];
+      constexpr double kInf = std::numeric_limits<double>::infinity();
       if (min_d < cc.margin_m - kCollisionTolerance)
-        std::snprintf(buf, sizeof(buf), "self-collision %s distance %.6g m below the margin %.6g m at t=%.3f s",
-                      pc.pair.c_str(), min_d, cc.margin_m, pc.time_s);
+        cert->violations.push_back(Violation{pc.pair, LimitKind::kCollision, min_d, cc.margin_m,
+                                             min_d > 0.0 ? cc.margin_m / min_d : kInf, pc.time_s});
       else
-        std::snprintf(buf, sizeof(buf), "self-collision %s: contact between samples not excluded (bound %.6g m)",
-                      pc.pair.c_str(), pc.between_samples_bound_m);
-      cert->violations.push_back(buf);
+        cert->violations.push_back(Violation{pc.pair, LimitKind::kCollisionBetweenSamples,
+                                             pc.between_samples_bound_m, 0.0, kInf, pc.time_s});
     }
     cc.pairs.push_back(std::move(pc));
   }
@@ -143,21 +138,21 @@ Certificate CertifySpline(const CubicSpline& spline, const RobotModel& robot, In
     jc.angle.peak = max_side ? std::abs(range.max - mid) : std::abs(range.min - mid);
     jc.angle.time_s = max_side ? range.max_time_s : range.min_time_s;
     jc.angle_margin_rad = std::min(info.range_upper - range.max, range.min - info.range_lower);
-    Finish(info.name, "angle", &jc.angle, &cert);
+    Finish(info.name, LimitKind::kAngle, &jc.angle, &cert);
     // velocity: exact span peaks (endpoints and the parabola's vertex)
     jc.velocity.enabled = limits.velocity_scale.has_value();
     const Peak vel = VelocityPeak(spline, j);
     jc.velocity.peak = vel.magnitude;
     jc.velocity.time_s = vel.time_s;
     jc.velocity.limit = limits.velocity_scale.value_or(1.0) * info.velocity_limit;
-    Finish(info.name, "velocity", &jc.velocity, &cert);
+    Finish(info.name, LimitKind::kVelocity, &jc.velocity, &cert);
     // acceleration: the knots
     jc.acceleration.enabled = limits.acceleration_limit.has_value();
     const Peak acc = AccelerationPeak(spline, j);
     jc.acceleration.peak = acc.magnitude;
     jc.acceleration.time_s = acc.time_s;
     jc.acceleration.limit = limits.acceleration_limit.value_or(std::numeric_limits<double>::infinity());
-    if (jc.acceleration.enabled) Finish(info.name, "acceleration", &jc.acceleration, &cert);
+    if (jc.acceleration.enabled) Finish(info.name, LimitKind::kAcceleration, &jc.acceleration, &cert);
     else jc.acceleration.ratio = 0.0;
     jc.torque.enabled = limits.torque_scale.has_value();
     jc.torque.limit = jc.torque.enabled ? TorqueLimit(limits, robot_index[j], info.effort_limit) : info.effort_limit;
@@ -187,7 +182,7 @@ Certificate CertifySpline(const CubicSpline& spline, const RobotModel& robot, In
       }
     }
   }
-  for (int j = 0; j < nj; ++j) Finish(cert.joints[j].joint, "torque", &cert.joints[j].torque, &cert);
+  for (int j = 0; j < nj; ++j) Finish(cert.joints[j].joint, LimitKind::kTorque, &cert.joints[j].torque, &cert);
   if (collision) CertifyCollision(spline, robot, robot_index, weights, robot_q, limits, rate_hz, moved_joint, &cert);
   return cert;
 }

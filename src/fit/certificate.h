@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "fit/fit_options.h"
+#include "fit/violation.h"
 #include "robot/inverse_dynamics.h"
 #include "robot/robot_model.h"
 #include "spline/cubic_spline.h"
@@ -70,8 +71,9 @@ struct Certificate {
   std::vector<JointCertificate> joints;  // every joint of the spline
   CollisionCheck collision;
   bool all_met = true;
-  // one line per broken limit: "RARM_JOINT0 velocity 1.23x limit at t=3.405 s"
-  std::vector<std::string> violations;
+  // one per broken limit, in joint order (angle, velocity, acceleration per
+  // joint, then torque per joint), then the collision pairs
+  std::vector<Violation> violations;
 };
 
 // Certifies `spline` against the limits in `limits` and the model's table.

@@ -8,6 +8,7 @@
 
 #include "fit/alm_solver.h"
 #include "fit/interpolate.h"
+#include "fit/ipopt_solver.h"
 #include "fit/problem_layout.h"
 #include "fit/thesis_solver.h"
 #include "spline/sample_weights.h"
@@ -31,30 +32,7 @@ void ValidateOptions(const JointTrajectory& reference, const FitOptions& options
                                 " samples, at least 2 are needed");
   if (!(reference.rate_hz > 0.0))
     throw std::invalid_argument("fit: reference rate_hz = " + Num(reference.rate_hz) + " must be > 0");
-  if (!(options.knot_period_s > 0.0) || !std::isfinite(options.knot_period_s))
-    throw std::invalid_argument("fit.knot_period_s = " + Num(options.knot_period_s) + " must be > 0");
-  const LimitOptions& l = options.limits;
-  if (l.angle_buffer_rad && !(*l.angle_buffer_rad >= 0.0))
-    throw std::invalid_argument("fit.limits.angle_buffer_rad = " + Num(*l.angle_buffer_rad) +
-                                " must be >= 0");
-  if (l.velocity_scale && !(*l.velocity_scale > 0.0))
-    throw std::invalid_argument("fit.limits.velocity.scale = " + Num(*l.velocity_scale) + " must be > 0");
-  if (l.acceleration_limit && !(*l.acceleration_limit > 0.0))
-    throw std::invalid_argument("fit.limits.acceleration.limit = " + Num(*l.acceleration_limit) +
-                                " must be > 0");
-  if (l.torque_scale && !(*l.torque_scale > 0.0))
-    throw std::invalid_argument("fit.limits.torque.scale = " + Num(*l.torque_scale) + " must be > 0");
-  for (std::size_t i = 0; i < l.torque_cap_nm.size(); ++i)
-    if (!(l.torque_cap_nm[i] > 0.0))
-      throw std::invalid_argument("fit: torque cap of model joint " + std::to_string(i) + " = " +
-                                  Num(l.torque_cap_nm[i]) + " N m must be > 0");
-  if (l.collision_margin_m && !(*l.collision_margin_m >= 0.0 && *l.collision_margin_m <= kMaxCollisionMargin))
-    throw std::invalid_argument("fit.limits.collision.margin_m = " + Num(*l.collision_margin_m) + " must be in [0, " +
-                                Num(kMaxCollisionMargin) + "]");
-  if (!(options.limit_margin >= 0.0 && options.limit_margin < 0.1))
-    throw std::invalid_argument("fit: limit_margin = " + Num(options.limit_margin) + " must be in [0, 0.1)");
-  if (options.hand.weight < 0.0)
-    throw std::invalid_argument("fit.hand.weight = " + Num(options.hand.weight) + " must be >= 0");
+  options.Validate();
 }
 
 }  // namespace
@@ -133,15 +111,17 @@ FitResult FitTrajectory(const JointTrajectory& reference, const HandTargets* han
     for (const std::string& name : optimized_names) optimized[reference.JointIndex(name)] = true;
     const ProblemLayout layout = fit_internal::MakeLayout(base, optimized, free);
 
-    fit_internal::AlmInput input;
+    fit_internal::SolverInput input;
     input.reference = &reference;
     input.hands = hands;
     input.robot = &robot;
     input.dynamics = &dynamics;
     input.options = &options;
-    input.enforce_limits = options.solver == SolverKind::kAlm;
+    input.enforce_limits = options.solver == SolverKind::kAlm || options.solver == SolverKind::kIpopt;
     input.warm_start = start != nullptr;
-    fit_internal::AlmOutput out = fit_internal::SolveAlm(input, layout, layout.StartValues());
+    fit_internal::SolverOutput out = options.solver == SolverKind::kIpopt
+                                         ? fit_internal::SolveIpopt(input, layout, layout.StartValues())
+                                         : fit_internal::SolveAlm(input, layout, layout.StartValues());
     result.spline = layout.ToSpline(out.x);
     result.stats.outer_iterations = out.outer_iterations;
     result.stats.inner_iterations = out.inner_iterations;
@@ -164,17 +144,22 @@ FitResult FitTrajectory(const JointTrajectory& reference, const HandTargets* han
 
   // the certificate, recomputed from the final spline
   result.certificate = CertifySpline(result.spline, robot, dynamics, options.limits, reference.rate_hz);
-  if (options.solver == SolverKind::kAlm && !result.certificate.all_met && result.infeasible.empty()) {
+  const bool enforced = options.solver == SolverKind::kAlm || options.solver == SolverKind::kIpopt;
+  if (enforced && !result.certificate.all_met && result.infeasible.empty()) {
     // the optimizer believed it was done: the certificate has the last word on
     // every limit the configured modes claim exactly (thesis velocity mode and
     // knot torque samples knowingly check less, so their overshoot is no surprise)
-    for (const std::string& v : result.certificate.violations) {
-      // only joints the fit optimized: the others are plain least squares
-      const std::string joint = v.substr(0, v.find(' '));
-      if (std::find(optimized_names.begin(), optimized_names.end(), joint) == optimized_names.end()) continue;
-      if (options.limits.velocity_mode == VelocityMode::kThesis && v.find(" velocity ") != std::string::npos) continue;
-      if (options.limits.torque_samples == TorqueSamples::kKnots && v.find(" torque ") != std::string::npos) continue;
-      result.infeasible.push_back("infeasible: " + v);
+    for (const Violation& v : result.certificate.violations) {
+      // only joints the fit optimized: the others are plain least squares. A
+      // collision pair stays a "limit not certified" reason, as before typed
+      // findings: the solver holds distances at the samples, the certificate
+      // also bounds them between samples.
+      if (v.IsCollision()) continue;
+      if (std::find(optimized_names.begin(), optimized_names.end(), v.subject) == optimized_names.end()) continue;
+      if (options.limits.velocity_mode == VelocityMode::kThesis && v.kind == LimitKind::kVelocity) continue;
+      if (options.limits.torque_samples == TorqueSamples::kKnots && v.kind == LimitKind::kTorque) continue;
+      result.solver_missed.push_back(v);
+      result.infeasible.push_back("infeasible: " + ViolationText(v));
       result.stats.converged = false;
     }
   }

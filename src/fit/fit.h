@@ -35,6 +35,9 @@ struct FitResult {
   // Empty when the problem was solvable; else one line per cause:
   // "infeasible: RARM_JOINT1 at t=0.000 s: start pose 0.31 rad outside [..]"
   std::vector<std::string> infeasible;
+  // The certificate's violations that the solver claimed to meet (each also
+  // an `infeasible` line): the verdict lists these once, as infeasible.
+  std::vector<Violation> solver_missed;
 };
 
 // Optional warm start for local re-optimization (refinement, thesis ch. 5.6):

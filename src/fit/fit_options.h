@@ -4,18 +4,23 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "fit/value_rule.h"
+
 namespace odori {
 
-enum class SolverKind { kAlm, kThesis, kNone };
-// The config spelling of a solver: "alm", "thesis", "none".
+enum class SolverKind { kAlm, kIpopt, kThesis, kNone };
+// The config spelling of a solver: "alm", "ipopt", "thesis", "none".
 inline const char* SolverName(SolverKind kind) {
   switch (kind) {
     case SolverKind::kAlm: return "alm";
+    case SolverKind::kIpopt: return "ipopt";
     case SolverKind::kThesis: return "thesis";
     case SolverKind::kNone: return "none";
   }
@@ -94,6 +99,77 @@ struct FitOptions {
   // so an iterate within that accuracy already meets the limits themselves.
   double limit_margin = 1e-4;
   int num_threads = 2;
+
+  // Every option against its rule (FitOptionRules) and every torque cap > 0.
+  // @throws FitOptionError naming the key, the value and the rule.
+  void Validate() const;
 };
+
+// An option outside its rule: "fit.limits.velocity.scale = 3 must be in (0, 2]".
+class FitOptionError : public std::invalid_argument {
+ public:
+  FitOptionError(std::string key, const std::string& message) : std::invalid_argument(message), key_(std::move(key)) {}
+  const std::string& key() const { return key_; }  // the config key, "fit.limits.velocity.scale"
+
+ private:
+  std::string key_;
+};
+
+// The rule of each numeric option, by its config key: the one rule set that
+// the config reader (per key, with the file's line) and FitOptions::Validate
+// (FitTrajectory's precondition) both apply.
+struct FitOptionRule {
+  const char* key;
+  ValueRule rule;
+  std::optional<double> (*get)(const FitOptions&);  // nullopt: the limit is off
+};
+
+inline const std::vector<FitOptionRule>& FitOptionRules() {
+  static const std::vector<FitOptionRule> rules = {
+      {"fit.knot_period_s", Positive(5.0), [](const FitOptions& o) { return std::optional<double>(o.knot_period_s); }},
+      {"fit.limits.angle_buffer_rad", NonNegative(0.5), [](const FitOptions& o) { return o.limits.angle_buffer_rad; }},
+      {"fit.limits.velocity.scale", Positive(2.0), [](const FitOptions& o) { return o.limits.velocity_scale; }},
+      {"fit.limits.acceleration.limit", Positive(), [](const FitOptions& o) { return o.limits.acceleration_limit; }},
+      {"fit.limits.torque.scale", Positive(10.0), [](const FitOptions& o) { return o.limits.torque_scale; }},
+      {"fit.limits.torque.servo_error_fraction", Positive(1.0),
+       [](const FitOptions& o) { return o.limits.servo_error_fraction; }},
+      {"fit.limits.collision.margin_m", NonNegative(kMaxCollisionMargin),
+       [](const FitOptions& o) { return o.limits.collision_margin_m; }},
+      {"fit.hand.weight", NonNegative(), [](const FitOptions& o) { return std::optional<double>(o.hand.weight); }},
+      {"fit.thesis.del", Positive(1.0), [](const FitOptions& o) { return std::optional<double>(o.thesis.del); }},
+      {"fit.thesis.max_allowable", IntegerIn(1, 100000),
+       [](const FitOptions& o) { return std::optional<double>(o.thesis.max_allowable); }},
+      {"fit.thesis.max_iterations", IntegerIn(1, 1000000000),
+       [](const FitOptions& o) { return std::optional<double>(o.thesis.max_iterations); }},
+      {"fit.max_outer_iterations", IntegerIn(1, 1000000),
+       [](const FitOptions& o) { return std::optional<double>(o.max_outer_iterations); }},
+      {"fit.constraint_tolerance", NonNegative(0.1),
+       [](const FitOptions& o) { return std::optional<double>(o.constraint_tolerance); }},
+      {"fit.limit_margin", ValueRule{0.0, 0.1, false, true},
+       [](const FitOptions& o) { return std::optional<double>(o.limit_margin); }},
+      {"fit.num_threads", IntegerIn(1, 256), [](const FitOptions& o) { return std::optional<double>(o.num_threads); }},
+  };
+  return rules;
+}
+
+// The rule of `key`. @throws std::logic_error for a key without one.
+inline const ValueRule& FitOptionRuleOf(const std::string& key) {
+  for (const FitOptionRule& r : FitOptionRules())
+    if (key == r.key) return r.rule;
+  throw std::logic_error("no fit option rule for " + key);
+}
+
+inline void FitOptions::Validate() const {
+  for (const FitOptionRule& r : FitOptionRules()) {
+    const std::optional<double> value = r.get(*this);
+    if (value && !(std::isfinite(*value) && r.rule.Contains(*value)))
+      throw FitOptionError(r.key, std::string(r.key) + " = " + ShortestText(*value) + " " + r.rule.Text());
+  }
+  for (std::size_t i = 0; i < limits.torque_cap_nm.size(); ++i)
+    if (!(limits.torque_cap_nm[i] > 0.0))  // +inf = no cap
+      throw FitOptionError("fit.limits.torque.servo_error_fraction",
+                           "fit: torque cap of model joint " + std::to_string(i) + " = " +
+                               ShortestText(limits.torque_cap_nm[i]) + " N m must be > 0");
+}
 
 }  // namespace odori

@@ -3,13 +3,15 @@
 // file, the line where known, and the rule broken; callers map it to exit 2.
 #pragma once
 
-#include <stdexcept>
+#include <string>
+
+#include "base/error.h"
 
 namespace odori {
 
-class MotionInputError : public std::runtime_error {
+class MotionInputError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  explicit MotionInputError(const std::string& message) : InputError("motion input error", message) {}
 };
 
 }  // namespace odori

@@ -11,6 +11,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "base/error.h"
+
 struct mjModel_;
 typedef struct mjModel_ mjModel;
 struct mjData_;
@@ -19,9 +21,9 @@ namespace odori {
 
 // Thrown for a model that cannot be loaded; the message names the file and
 // carries MuJoCo's own message.
-class ModelError : public std::runtime_error {
+class ModelError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  explicit ModelError(const std::string& message) : InputError("model error", message) {}
 };
 
 // One actuated hinge joint of the model.

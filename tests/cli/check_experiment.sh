@@ -31,7 +31,7 @@ if s["verdict"] != ("pass" if status == 0 else "fail"):
     problems.append(f"verdict {s['verdict']} disagrees with exit status {status}")
 if expect == "pass":
     if not s["certificate"]["all_met"]:
-        problems.append(f"certificate not met: {s['certificate']['violations']}")
+        problems.append(f"certificate not met: {[v['text'] for v in s['certificate']['violations']]}")
     if not s["limits"]["collision"]["met"]:
         problems.append(f"limits.collision not met: {s['limits']['collision']}")
     if s["replay"]["contacts"]:
@@ -52,7 +52,7 @@ else:
         problems.append("a fail verdict without reasons")
     if s["fit"]["solver"] == "alm" and not s["certificate"]["all_met"]:
         # odori's optimizer should still certify every limit; reported, not failed
-        print(f"check_experiment: {config}: warning: alm fit not certified: {s['certificate']['violations']}")
+        print(f"check_experiment: {config}: warning: alm fit not certified: {[v['text'] for v in s['certificate']['violations']]}")
 worst = max((r for r in s["replay"]["error_ratio"].values() if r is not None), default=0.0)
 print(f"check_experiment: {config}: verdict {s['verdict']} (expect {expect}), "
       f"max tracking error/threshold {worst:.3f}, certificate {'met' if s['certificate']['all_met'] else 'not met'}")

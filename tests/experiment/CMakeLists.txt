@@ -1,6 +1,6 @@
 # Config, overrides and result-file formats: no stage libraries needed.
 odori_add_test(experiment_config_test
-  SOURCES config_test.cc csv_table_test.cc progress_test.cc results_dir_test.cc results_index_test.cc
+  SOURCES config_test.cc csv_table_test.cc error_report_test.cc progress_test.cc results_dir_test.cc results_index_test.cc
   LIBS odori::experiment_config)
 
 # Formats and the whole pipeline over the real stages.

@@ -1,7 +1,10 @@
 #include "experiment/config.h"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <set>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -60,6 +63,14 @@ TEST(ConfigTest, InputLimits) {
   EXPECT_THAT(ErrorOf("motion: {trim_start_s: 1e300}"), HasSubstr("must be in [0, 86400]"));
   EXPECT_THAT(ErrorOf("description: \"caf\xe9\"\n"), HasSubstr("exp/test.yaml:1: the config is not UTF-8 text"));
   EXPECT_THAT(ErrorOf("{}", {ParseOverride("description=caf\xe9")}), HasSubstr("is not UTF-8 text"));
+  // UTF-8 text whose escape yaml-cpp decodes to bytes that are not UTF-8:
+  // \N (U+0085) and \_ (U+00A0) come out as the single bytes 0x85 and 0xa0
+  // (the fuzzer's find: the resolved config then failed its own check)
+  EXPECT_THAT(ErrorOf("name: ok\ndescription: \"a\\Nb\"\n"),
+              HasSubstr("exp/test.yaml:2: a string decodes to bytes that are not UTF-8 text"));
+  EXPECT_THAT(ErrorOf("fit:\n  joints: [\"RARM\\_JOINT0\"]\n"), HasSubstr("exp/test.yaml:2: a string decodes"));
+  EXPECT_THAT(ErrorOf("{}", {ParseOverride("description=\"\\N\"")}),
+              HasSubstr("--set description=\"\\N\": a string decodes to bytes that are not UTF-8"));
   EXPECT_THAT(ErrorOf("name: x\n" + std::string(1 << 20, '#')), HasSubstr("larger than the cap of 1048576 bytes"));
   std::string intervals = "fit: {hand: {intervals_s: [";
   for (int i = 0; i < 1001; ++i) intervals += "[" + std::to_string(i) + ", " + std::to_string(i) + ".5], ";
@@ -200,7 +211,7 @@ TEST(ConfigTest, SelfContactStopsIsABoolDefaultingToTrue) {
 }
 
 TEST(ConfigTest, EnumsListTheirChoices) {
-  EXPECT_THAT(ErrorOf("fit: {solver: lbfgs}"), HasSubstr("fit.solver = lbfgs must be one of alm|thesis|none"));
+  EXPECT_THAT(ErrorOf("fit: {solver: lbfgs}"), HasSubstr("fit.solver = lbfgs must be one of alm|ipopt|thesis|none"));
   EXPECT_THAT(ErrorOf("fit: {limits: {velocity: {mode: half}}}"),
               HasSubstr("fit.limits.velocity.mode = half must be one of exact|thesis"));
   EXPECT_THAT(ErrorOf("expect: maybe"), HasSubstr("exp/test.yaml:1: expect = maybe must be pass or fail"));
@@ -351,6 +362,75 @@ TEST(ResolvedConfigTest, ReadmeDocumentsEveryKeyWithItsDefault) {
   for (const ConfigKeyDoc& d : ConfigReference()) {
     std::string value = d.default_value;
     EXPECT_THAT(readme, HasSubstr("| `" + d.key + "` | `" + value + "` |")) << "README config reference lacks " << d.key;
+  }
+}
+
+}  // namespace
+}  // namespace odori
+
+namespace odori {
+namespace {
+
+// The fit's options have one rule set (fit/fit_options.h FitOptionRules):
+// the config reader rejects exactly what FitOptions::Validate rejects, with
+// the same rule text, for every fit.* key a config can set.
+TEST(FitOptionRulesTest, ConfigAndValidateApplyTheSameRule) {
+  std::set<std::string> config_keys;
+  for (const ConfigKeyDoc& doc : ConfigReference()) config_keys.insert(doc.key);
+  int checked = 0;
+  for (const FitOptionRule& r : FitOptionRules()) {
+    if (!config_keys.count(r.key)) continue;
+    ++checked;
+    // a value just outside the rule, on whichever side it is bounded
+    const bool upper = std::isfinite(r.rule.hi);
+    const double outside = upper ? r.rule.hi + 1.0 : r.rule.lo - 1.0;
+    const std::string value = ShortestText(outside);
+    const std::string rule_text = value + " " + r.rule.Text();
+    EXPECT_THAT(ErrorOf("{}", {ParseOverride(std::string(r.key) + "=" + value)}),
+                HasSubstr(std::string(r.key) + " = " + rule_text))
+        << r.key;
+    // Validate says the same of the same value
+    ExperimentConfig config = Parse("{}");
+    FitOptions options = config.fit;
+    const std::string key = r.key;
+    if (key == "fit.knot_period_s") options.knot_period_s = outside;
+    else if (key == "fit.limits.angle_buffer_rad") options.limits.angle_buffer_rad = outside;
+    else if (key == "fit.limits.velocity.scale") options.limits.velocity_scale = outside;
+    else if (key == "fit.limits.acceleration.limit") options.limits.acceleration_limit = outside;
+    else if (key == "fit.limits.torque.scale") options.limits.torque_scale = outside;
+    else if (key == "fit.limits.torque.servo_error_fraction") options.limits.servo_error_fraction = outside;
+    else if (key == "fit.limits.collision.margin_m") options.limits.collision_margin_m = outside;
+    else if (key == "fit.hand.weight") options.hand.weight = outside;
+    else if (key == "fit.thesis.del") options.thesis.del = outside;
+    else if (key == "fit.thesis.max_allowable") options.thesis.max_allowable = static_cast<int>(outside);
+    else ADD_FAILURE() << "the test does not set " << key;
+    ASSERT_EQ(r.get(options), outside) << key;
+    try {
+      options.Validate();
+      ADD_FAILURE() << key << " = " << value << " passed Validate";
+    } catch (const FitOptionError& e) {
+      EXPECT_EQ(e.key(), key);
+      EXPECT_EQ(std::string(e.what()), key + " = " + rule_text);
+    }
+  }
+  EXPECT_EQ(checked, 10);  // every numeric fit.* key of the config
+  // and the defaults pass both
+  EXPECT_NO_THROW(Parse("{}").fit.Validate());
+}
+
+TEST(FitOptionRulesTest, ValidateRejectsNonFiniteValuesAndBadTorqueCaps) {
+  FitOptions options;
+  options.limits.acceleration_limit = std::numeric_limits<double>::infinity();  // (0, inf) still excludes inf
+  EXPECT_THROW(options.Validate(), FitOptionError);
+  options.limits.acceleration_limit = std::nan("");
+  EXPECT_THROW(options.Validate(), FitOptionError);
+  options.limits.acceleration_limit.reset();
+  options.limits.torque_cap_nm = {10.0, 0.0};
+  try {
+    options.Validate();
+    ADD_FAILURE() << "a zero torque cap passed";
+  } catch (const FitOptionError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("torque cap of model joint 1 = 0 N m must be > 0"));
   }
 }
 

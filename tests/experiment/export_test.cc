@@ -312,12 +312,14 @@ TEST_F(ExportTest, RefusesAFailingRunAndWritesNothing) {
 TEST_F(ExportTest, RefusesAnUncertifiedRunEvenWithVerdictPass) {
   const fs::path uncertified = CopyWithSummary("uncertified", [](nlohmann::json& j) {
     j["certificate"]["all_met"] = false;
-    j["certificate"]["violations"] = {"velocity RARM_JOINT0 peak 4.2 > limit 4.17044 rad/s at t=0.3 s"};
+    j["certificate"]["violations"] = nlohmann::json::array(
+        {{{"subject", "RARM_JOINT0"}, {"kind", "velocity"}, {"peak", 4.2}, {"limit", 4.17044}, {"ratio", 1.00709},
+          {"time_s", 0.3}, {"text", "RARM_JOINT0 velocity 1.00709x limit at t=0.300 s"}}});
   });
   const ExportOutcome outcome = Export(uncertified, "csv", Out("out"));
   EXPECT_FALSE(outcome.exported);
   ASSERT_EQ(outcome.reasons.size(), 1u);
-  EXPECT_EQ(outcome.reasons[0], "limit not certified: velocity RARM_JOINT0 peak 4.2 > limit 4.17044 rad/s at t=0.3 s");
+  EXPECT_EQ(outcome.reasons[0], "limit not certified: RARM_JOINT0 velocity 1.00709x limit at t=0.300 s");
 
   // all_met false without a violation listed is still refused
   const fs::path unmet = CopyWithSummary("unmet", [](nlohmann::json& j) { j["certificate"]["all_met"] = false; });

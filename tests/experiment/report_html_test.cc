@@ -29,7 +29,8 @@ std::string Summary(const std::string& stop, const std::string& name = "demo") {
   "limits": {"J0": {"angle": 0.5, "velocity": 0.95, "acceleration": null, "torque": 0.2},
              "J1": {"angle": 0.7, "velocity": 1.2, "acceleration": null, "torque": 0.9},
              "collision": {"min_distance_m": 0.0123, "margin_m": 0.01, "pair": "palm|palm", "time_s": 6.415, "met": true}},
-  "certificate": {"all_met": false, "tolerance": 1e-09, "violations": ["J1 velocity 1.2x limit at t=1.000 s"],
+  "certificate": {"all_met": false, "tolerance": 1e-09, "violations": [{"subject": "J1", "kind": "velocity", "peak": 1.2, "limit": 1.0, "ratio": 1.2, "time_s": 1.0,
+      "text": "J1 velocity 1.2x limit at t=1.000 s"}],
     "joints": {
       "J0": {"angle": {"peak": 0.5, "limit": 1.0, "ratio": 0.5, "time_s": 1.0, "met": true}, "angle_margin_rad": 0.5,
              "velocity": {"peak": 0.95, "limit": 1.0, "ratio": 0.95, "time_s": 2.0, "met": true},

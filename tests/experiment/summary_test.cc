@@ -1,5 +1,7 @@
 #include "experiment/summary.h"
 
+#include <limits>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -24,8 +26,12 @@ TEST(VerdictTest, PassNeedsFeasibleCertifiedAndCompleted) {
 TEST(VerdictTest, ReasonsListEveryCauseOnce) {
   FitResult fit;
   fit.certificate.all_met = false;
-  fit.certificate.violations = {"RARM_JOINT0 velocity 1.2x limit at t=1.000 s", "RARM_JOINT3 torque 1.1x limit at t=2.000 s"};
-  fit.infeasible = {"infeasible: RARM_JOINT0 velocity 1.2x limit at t=1.000 s"};
+  const Violation velocity{"RARM_JOINT0", LimitKind::kVelocity, 4.8, 4.0, 1.2, 1.0};
+  const Violation torque{"RARM_JOINT3", LimitKind::kTorque, 55.0, 50.0, 1.1, 2.0};
+  fit.certificate.violations = {velocity, torque};
+  // the solver missed the velocity limit: listed once, as infeasible
+  fit.infeasible = {"infeasible: " + ViolationText(velocity)};
+  fit.solver_missed = {velocity};
   ReplayResult replay;
   replay.completed = false;
   replay.stop = StopEvent{3.405, "RARM_JOINT3", 0.0712, 0.0485, "tracking error"};
@@ -132,6 +138,27 @@ TEST_F(SummaryJsonTest, OnlyTimingsDependOnTime) {
   a.erase("timings_s");
   b.erase("timings_s");
   EXPECT_EQ(a, b);
+}
+
+TEST_F(SummaryJsonTest, ViolationsAreTypedFindingsWithTheirText) {
+  const Violation torque{"RARM_JOINT3", LimitKind::kTorque, 55.0, 50.0, 1.1, 2.0};
+  const Violation contact{"RARM_palm|LARM_palm", LimitKind::kCollision, -0.002, 0.01,
+                          std::numeric_limits<double>::infinity(), 6.415};
+  fit_.certificate.all_met = false;
+  fit_.certificate.violations = {torque, contact};
+  const nlohmann::json j = nlohmann::json::parse(SummaryJson(record_));
+  const nlohmann::json& v = j["certificate"]["violations"];
+  ASSERT_EQ(v.size(), 2u);
+  EXPECT_EQ(v[0]["subject"], "RARM_JOINT3");
+  EXPECT_EQ(v[0]["kind"], "torque");
+  EXPECT_EQ(v[0]["peak"], 55.0);
+  EXPECT_EQ(v[0]["limit"], 50.0);
+  EXPECT_EQ(v[0]["ratio"], 1.1);
+  EXPECT_EQ(v[0]["time_s"], 2.0);
+  EXPECT_EQ(v[0]["text"], "RARM_JOINT3 torque 1.1x limit at t=2.000 s");
+  EXPECT_EQ(v[1]["kind"], "collision");
+  EXPECT_TRUE(v[1]["ratio"].is_null());  // past contact: no finite ratio, and JSON has no infinity
+  EXPECT_EQ(v[1]["text"], "self-collision RARM_palm|LARM_palm distance -0.002 m below the margin 0.01 m at t=6.415 s");
 }
 
 TEST_F(SummaryJsonTest, RefineLevelsSayWhetherTheyWereKeptAndWhy) {

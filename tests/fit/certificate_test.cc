@@ -51,8 +51,16 @@ TEST(CertifySplineTest, VelocityViolationNamesJointTimeAndRatio) {
   EXPECT_FALSE(jc.velocity.met);
   EXPECT_FALSE(cert.all_met);
   ASSERT_EQ(cert.violations.size(), 1u);
-  EXPECT_THAT(cert.violations[0], HasSubstr("RARM_JOINT3 velocity"));
-  EXPECT_THAT(cert.violations[0], HasSubstr("at t=0.667 s"));
+  // the finding is typed: its fields are the check's, nothing is parsed
+  const Violation& v = cert.violations[0];
+  EXPECT_EQ(v.subject, "RARM_JOINT3");
+  EXPECT_EQ(v.kind, LimitKind::kVelocity);
+  EXPECT_EQ(v.peak, jc.velocity.peak);
+  EXPECT_EQ(v.limit, jc.velocity.limit);
+  EXPECT_EQ(v.ratio, jc.velocity.ratio);
+  EXPECT_EQ(v.time_s, jc.velocity.time_s);
+  EXPECT_THAT(ViolationText(v), HasSubstr("RARM_JOINT3 velocity"));
+  EXPECT_THAT(ViolationText(v), HasSubstr("at t=0.667 s"));
 }
 
 TEST(CertifySplineTest, AngleOutsideTheBufferedRangeIsReported) {
@@ -67,7 +75,10 @@ TEST(CertifySplineTest, AngleOutsideTheBufferedRangeIsReported) {
   EXPECT_NEAR(jc.angle_margin_rad, 0.0, 1e-12);
   const double half = 0.5 * (info.range() - 2 * *limits.angle_buffer_rad);
   EXPECT_NEAR(jc.angle.ratio, (half + *limits.angle_buffer_rad) / half, 1e-12);
-  EXPECT_THAT(cert.violations[0], HasSubstr("RARM_JOINT3 angle"));
+  ASSERT_EQ(cert.violations.size(), 1u);
+  EXPECT_EQ(cert.violations[0].subject, "RARM_JOINT3");
+  EXPECT_EQ(cert.violations[0].kind, LimitKind::kAngle);
+  EXPECT_EQ(cert.violations[0].ratio, jc.angle.ratio);
 }
 
 TEST(CertifySplineTest, TorqueIsInverseDynamicsAtEverySample) {
@@ -84,7 +95,10 @@ TEST(CertifySplineTest, TorqueIsInverseDynamicsAtEverySample) {
   EXPECT_NEAR(cert.joints[0].torque.peak, expected, 1e-9);
   EXPECT_NEAR(cert.joints[0].torque.limit, 0.001 * Hrp2().Joint("RARM_JOINT0").effort_limit, 1e-12);
   EXPECT_FALSE(cert.joints[0].torque.met);
-  EXPECT_THAT(cert.violations.back(), HasSubstr("RARM_JOINT0 torque"));
+  ASSERT_FALSE(cert.violations.empty());
+  EXPECT_EQ(cert.violations.back().subject, "RARM_JOINT0");
+  EXPECT_EQ(cert.violations.back().kind, LimitKind::kTorque);
+  EXPECT_EQ(cert.violations.back().peak, cert.joints[0].torque.peak);
 }
 
 TEST(CertifySplineTest, UnknownJointIsAnError) {

@@ -67,7 +67,7 @@ FitOptions Options(std::optional<double> margin) {
 
 void ExpectCollisionCertified(const FitResult& fit, double margin) {
   ASSERT_TRUE(fit.infeasible.empty()) << fit.infeasible.front();
-  EXPECT_TRUE(fit.certificate.all_met) << (fit.certificate.violations.empty() ? "" : fit.certificate.violations[0]);
+  EXPECT_TRUE(fit.certificate.all_met) << ::testing::PrintToString(fit.certificate.violations);
   const CollisionCheck& cc = fit.certificate.collision;
   EXPECT_TRUE(cc.enabled);
   EXPECT_TRUE(cc.met);

@@ -1,0 +1,2 @@
+name: ok
+description: "a\Nb\_c"
