@@ -110,7 +110,9 @@ def plot_joint(out_path, joint, summary, raw, ref, dyn, rep):
         if stop:
             ax.axvline(stop["time_s"], color="orange", linewidth=1.0)
     axes[-1].set_xlabel("time [s]")
-    fig.tight_layout()
+    # fixed margins: tight_layout measured every tick label and took a third
+    # of the plot time (0.18 s of 0.5 s per joint)
+    fig.subplots_adjust(left=0.11, right=0.98, bottom=0.06, top=0.95, hspace=0.12)
     fig.savefig(out_path, dpi=DPI, metadata={"Software": None})
     plt.close(fig)
 

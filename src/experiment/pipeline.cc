@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <ostream>
 #include <string_view>
 
@@ -187,6 +188,21 @@ RunOutcome RunExperiment(const ExperimentConfig& config, const RunOptions& optio
   record.pass = Verdict(final_fit, replay, &record.reasons);
   record.timings_s.emplace_back("replay", Since(t));
 
+  // the files of DESIGN.md §3 (the report stage), then the plots, which read
+  // them and the summary's limits, drawn while the video renders
+  t = Clock::now();
+  WriteSplineJson(final_fit.spline, dir.File("spline.json"));
+  WriteCsv(TrajectoryTable(motion.trajectory), dir.File("reference_raw.csv"));
+  WriteCsv(TrajectoryTable(reference), dir.File("reference.csv"));
+  WriteCsv(DynamicsTable(final_fit.spline, motion.trajectory, robot.JointNames(), dynamics), dir.File("dynamics.csv"));
+  WriteCsv(ReplayTable(replay), dir.File("replay.csv"));
+  WriteText(dir.File("config.resolved.yaml"), ResolvedConfigYaml(config));
+  WriteText(dir.File("retarget.json"), RetargetJson(motion, ClipName(config)));
+  WriteText(dir.File("summary.json"), SummaryJson(record));
+  std::optional<PythonScript> plots;
+  if (options.plots) plots.emplace(StartPlots(dir.temp_path()));
+  const double files_s = Since(t);
+
   // render: frames, video and contact sheet of the replay
   t = begin("render");
   if (config.render.enabled) {
@@ -209,22 +225,11 @@ RunOutcome RunExperiment(const ExperimentConfig& config, const RunOptions& optio
   }
   record.timings_s.emplace_back("render", Since(t));
 
-  // report: the files of DESIGN.md §3, plots, then the summary last
+  // report: wait for the plots, then the summary last
   t = begin("report");
-  WriteSplineJson(final_fit.spline, dir.File("spline.json"));
-  WriteCsv(TrajectoryTable(motion.trajectory), dir.File("reference_raw.csv"));
-  WriteCsv(TrajectoryTable(reference), dir.File("reference.csv"));
-  WriteCsv(DynamicsTable(final_fit.spline, motion.trajectory, robot.JointNames(), dynamics), dir.File("dynamics.csv"));
-  WriteCsv(ReplayTable(replay), dir.File("replay.csv"));
-  WriteText(dir.File("config.resolved.yaml"), ResolvedConfigYaml(config));
-  WriteText(dir.File("retarget.json"), RetargetJson(motion, ClipName(config)));
-  // the plots read the summary's limits: write it once before, again after
-  record.timings_s.emplace_back("report", Since(t));
+  if (plots) plots->Finish();
+  record.timings_s.emplace_back("report", files_s + Since(t));
   record.timings_s.emplace_back("total", Since(start));
-  WriteText(dir.File("summary.json"), SummaryJson(record));
-  if (options.plots) RunPlots(dir.temp_path());
-  record.timings_s[record.timings_s.size() - 2].second = Since(t);
-  record.timings_s.back().second = Since(start);
   WriteText(dir.File("summary.json"), SummaryJson(record));
   WriteReportHtml(dir.temp_path());  // reads the final summary; part of the renamed directory
 

@@ -2,6 +2,8 @@
 // (matplotlib, Agg backend) run as `/usr/bin/python3 <source root>/render/plots.py DIR`.
 #pragma once
 
+#include <sys/types.h>
+
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -19,13 +21,34 @@ class PlotError : public Error {
 
 inline constexpr char kPythonProgram[] = "/usr/bin/python3";
 
-// Runs the plot script on `results_dir` (which holds summary.json,
-// reference_raw.csv, reference.csv, dynamics.csv, replay.csv).
-// @throws PlotError with python's stderr when it exits non-zero.
+// `/usr/bin/python3 args...` running in the background, its output in `log`
+// (removed after): the pipeline draws the plots while it renders the video.
+class PythonScript {
+ public:
+  // Starts it. @throws PlotError naming `what` when python cannot start.
+  PythonScript(const std::vector<std::string>& args, std::string log, std::string what);
+  // One never finished (an exception in between) is killed and reaped.
+  ~PythonScript();
+  PythonScript(PythonScript&& other) noexcept;
+  PythonScript& operator=(PythonScript&&) = delete;
+  // Waits for it. @throws PlotError naming `what`, with the output, when it
+  // exits non-zero.
+  void Finish();
+
+ private:
+  std::string script_, log_, what_;
+  pid_t pid_ = -1;
+};
+
+// Starts the plot script on `results_dir` (which holds summary.json,
+// reference_raw.csv, reference.csv, dynamics.csv, replay.csv); Finish() it.
+PythonScript StartPlots(const std::string& results_dir, const std::string& script = "");
+
+// StartPlots and Finish. @throws PlotError with python's stderr when it
+// exits non-zero.
 void RunPlots(const std::string& results_dir, const std::string& script = "");
 
-// Runs `/usr/bin/python3 args...` with its output in `log` (removed after).
-// @throws PlotError naming `what`, with the output, when it exits non-zero.
+// Runs `/usr/bin/python3 args...` to the end, as PythonScript.
 void RunPythonScript(const std::vector<std::string>& args, const std::string& log, const std::string& what);
 
 }  // namespace odori
