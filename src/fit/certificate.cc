@@ -129,8 +129,8 @@ Certificate CertifySpline(const CubicSpline& spline, const RobotModel& robot, In
     jc.joint = info.name;
     // angle: exact cubic extrema per span against the buffered range
     const ValueRange range = SplineValueRange(spline, j);
-    const double buffer = limits.angle_buffer_rad.value_or(0.0);
-    const double lo = info.range_lower + buffer, hi = info.range_upper - buffer;
+    const BufferedAngleRange buffered = BufferedRange(limits, info.range_lower, info.range_upper);
+    const double lo = buffered.lower, hi = buffered.upper;
     const double mid = 0.5 * (lo + hi);
     jc.angle.enabled = limits.angle_buffer_rad.has_value();
     jc.angle.limit = 0.5 * (hi - lo);
@@ -144,7 +144,7 @@ Certificate CertifySpline(const CubicSpline& spline, const RobotModel& robot, In
     const Peak vel = VelocityPeak(spline, j);
     jc.velocity.peak = vel.magnitude;
     jc.velocity.time_s = vel.time_s;
-    jc.velocity.limit = limits.velocity_scale.value_or(1.0) * info.velocity_limit;
+    jc.velocity.limit = VelocityLimit(limits, info.velocity_limit);
     Finish(info.name, LimitKind::kVelocity, &jc.velocity, &cert);
     // acceleration: the knots
     jc.acceleration.enabled = limits.acceleration_limit.has_value();

@@ -65,6 +65,25 @@ struct LimitOptions {
 // screens rows up to 3 cm beyond the margin.
 inline constexpr double kMaxCollisionMargin = 0.03;  // [m]
 
+// The limits a joint gets from the experiment's options and the model's
+// table, defined here once for every solver and the certificate.
+
+// The buffered angle range [lower + buffer, upper - buffer] of a joint with
+// the model range [lower, upper] [rad]; the model range when the limit is off.
+struct BufferedAngleRange {
+  double lower = 0.0, upper = 0.0;
+};
+inline BufferedAngleRange BufferedRange(const LimitOptions& limits, double lower, double upper) {
+  const double buffer = limits.angle_buffer_rad.value_or(0.0);
+  return BufferedAngleRange{lower + buffer, upper - buffer};
+}
+
+// The velocity limit imposed on a joint with model limit `model_limit`
+// [rad/s]: scale x model limit; the model limit when the limit is off.
+inline double VelocityLimit(const LimitOptions& limits, double model_limit) {
+  return limits.velocity_scale.value_or(1.0) * model_limit;
+}
+
 // The torque limit imposed on model joint `robot_index` with effort limit
 // `effort` [N m]: scale x effort, capped by torque_cap_nm. @pre torque_scale set.
 inline double TorqueLimit(const LimitOptions& limits, int robot_index, double effort) {

@@ -225,11 +225,12 @@ void ApplyThesisLimits(CubicSpline* spline, const std::vector<int>& joints, cons
     JointLimits jl;
     jl.column = column;
     jl.robot = robot_of_column[column];
-    jl.v_ub = limits.velocity_scale ? *limits.velocity_scale * info.velocity_limit : 0.0;
+    jl.v_ub = limits.velocity_scale ? VelocityLimit(limits, info.velocity_limit) : 0.0;
     jl.a_ub = limits.acceleration_limit ? *limits.acceleration_limit : 0.0;
     jl.f_ub = limits.torque_scale ? TorqueLimit(limits, jl.robot, info.effort_limit) : 0.0;
-    jl.lower = info.range_lower + limits.angle_buffer_rad.value_or(0.0);
-    jl.upper = info.range_upper - limits.angle_buffer_rad.value_or(0.0);
+    const BufferedAngleRange buffered = BufferedRange(limits, info.range_lower, info.range_upper);
+    jl.lower = buffered.lower;
+    jl.upper = buffered.upper;
     if (limits.angle_buffer_rad && jl.lower > jl.upper) {
       std::ostringstream msg;
       msg << "ApplyThesisLimits: fit.limits.angle_buffer_rad = " << *limits.angle_buffer_rad << " leaves no range of "
