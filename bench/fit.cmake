@@ -8,3 +8,8 @@ endif()
 if(TARGET odori_fit AND TARGET odori_motion)
   odori_add_bench(collision_bench ${CMAKE_CURRENT_SOURCE_DIR}/collision_bench.cc odori::fit odori::motion odori::robot)
 endif()
+# Solver against solver (issue 14): alm and ipopt on the salsa clips, the
+# 30 s and 60 s loops and a level-2 refinement window.
+if(TARGET odori_fit AND TARGET odori_motion)
+  odori_add_bench(solver_bench ${CMAKE_CURRENT_SOURCE_DIR}/solver_bench.cc odori::fit odori::motion odori::robot)
+endif()

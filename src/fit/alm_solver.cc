@@ -11,11 +11,11 @@
 #include <stdexcept>
 #include <thread>
 
-#include <Eigen/Eigenvalues>
-#include <Eigen/Sparse>
 #include <ceres/ceres.h>
 
+#include "fit/alm_costs.h"
 #include "fit/collision_family.h"
+#include "fit/problem.h"
 #include "fit/span_params.h"
 #include "fit/torque_jacobian.h"
 #include "spline/basis.h"
@@ -48,612 +48,40 @@ constexpr double kStopFraction = 0.5;
 constexpr double kStopFractionWarm = 0.05;
 constexpr double kStallRatio = 0.99;           // a round that kept this much of the violation made no progress
 constexpr double kStallMuFactor = 1e-4;        // penalty relaxation after a stall
-constexpr double kBoundTouch = 1e-12;  // |x - bound| counted as on the bound [rad]
 // A round is undone when it leaves a pair deeper below the collision target
 // than the round before by more than this (in units of kCollisionScale:
 // 0.5 = 5 mm), and deeper than this below it.
 constexpr double kCollisionRevert = 0.5;
 
-std::string Format(const char* fmt, double a) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), fmt, a);
-  return buf;
-}
-
-// Thesis eq. (5.1) on one span of one joint, compressed: the span's samples
-// give sum_s (w_s . p - θ_s)^2 = |W p - θ|^2 = |L p - c|^2 + const with
-// W^T W = V D V^T, L = D^(1/2) V^T, c = D^(-1/2) V^T W^T θ (rows with D = 0
-// dropped). Same minimizer and gradient as the 40 raw residuals, 4 rows.
-class SpanDataCost : public ceres::CostFunction {
- public:
-  SpanDataCost(SpanParams params, const std::vector<std::array<double, 4>>& weights,
-               const std::vector<double>& theta)
-      : params_(std::move(params)) {
-    Eigen::Matrix4d wtw = Eigen::Matrix4d::Zero();
-    Eigen::Vector4d wtt = Eigen::Vector4d::Zero();
-    for (size_t s = 0; s < theta.size(); ++s) {
-      const Eigen::Map<const Eigen::Vector4d> w(weights[s].data());
-      wtw += w * w.transpose();
-      wtt += w * theta[s];
-    }
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eig(wtw);
-    const double dmax = std::max(eig.eigenvalues().maxCoeff(), 0.0);
-    for (int r = 0; r < 4; ++r) {
-      const double d = eig.eigenvalues()[r];
-      if (!(d > 1e-14 * dmax)) continue;
-      const Eigen::Vector4d v = eig.eigenvectors().col(r);
-      rows_.push_back(std::sqrt(d) * v);
-      rhs_.push_back(v.dot(wtt) / std::sqrt(d));
-    }
-    set_num_residuals(static_cast<int>(rows_.size()));
-    for (size_t b = 0; b < params_.vars.size(); ++b) mutable_parameter_block_sizes()->push_back(1);
-    jac_ = Eigen::MatrixXd::Zero(rows_.size(), params_.vars.size());
-    for (size_t r = 0; r < rows_.size(); ++r)
-      for (int c = 0; c < 4; ++c)
-        if (params_.slot[0][c] >= 0) jac_(r, params_.slot[0][c]) += rows_[r][c];
-  }
-  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
-    const std::array<double, 4> p = PointsFrom(params_, 0, parameters);
-    for (size_t r = 0; r < rows_.size(); ++r) {
-      const Eigen::Vector4d& l = rows_[r];
-      residuals[r] = l[0] * p[0] + l[1] * p[1] + l[2] * p[2] + l[3] * p[3] - rhs_[r];
-    }
-    if (jacobians)
-      for (size_t b = 0; b < params_.vars.size(); ++b)
-        if (jacobians[b])
-          for (size_t r = 0; r < rows_.size(); ++r) jacobians[b][r] = jac_(r, b);
-    return true;
-  }
-  bool empty() const { return rows_.empty(); }
-
- private:
-  SpanParams params_;
-  std::vector<Eigen::Vector4d> rows_;
-  std::vector<double> rhs_;
-  Eigen::MatrixXd jac_;
-};
-
-// One velocity or acceleration constraint of a span: |d^order q / dt^order (u)| <= limit.
-struct SpanConstraint {
-  int joint = 0;
-  int span = 0;
-  int order = 1;        // 1 velocity, 2 acceleration
-  double u = 0.0;         // local time of a point constraint
-  bool interior = false;  // the interior (between-knot) velocity constraint (exact mode)
-  double limit = 0.0;   // the limit itself
-  double target = 0.0;  // (1 - margin) limit, what the loop aims at
-};
-
-// Basis coefficients of a point constraint: d^order q / dt^order (u) = k . p.
-std::array<double, 4> PointCoefficients(const SpanConstraint& c, double knot_period_s) {
-  const BasisWeights w = CubicBasis(c.u);
-  const double scale = c.order == 1 ? 1.0 / knot_period_s : 1.0 / (knot_period_s * knot_period_s);
-  std::array<double, 4> k{};
-  for (int i = 0; i < 4; ++i) k[i] = (c.order == 1 ? w.db[i] : w.ddb[i]) * scale;
-  return k;
-}
-
-// Normalized value g (<= 0 when met) of a constraint for control points p,
-// and its gradient in p.
-//
-// A point constraint is |d^order q / dt^order (u)| <= target at a fixed u,
-// g = (|B^(order)(u) p| - t) / t.
-//
-// The interior constraint makes the velocity limit exact between the knots.
-// On a span, q̇(u) is a quadratic with Bernstein
-// coefficients b0 = (p2 - p0) / 2T, b1 = (p2 - p1) / T, b2 = (p3 - p1) / 2T.
-// With a = s (b1 - b0) and b = s (b1 - b2), s q̇ has an interior maximum
-// exactly when a, b > 0, and it is h = s b1 - a b / (a + b) there; elsewhere
-// h = s b1 <= max(s b0, s b2), the ends the knot constraints bound. Only the
-// sign s of b1 can be near its limit (the other has h <= 0), so one
-// constraint per span takes s = sign(b1). So
-// h <= t together with the knots is the exact limit, h is continuous with a
-// gradient bounded by the basis (a b / (a + b) has partials in [0, 1]), and
-// it fades to the knots as the vertex reaches an end. Evaluating q̇ at the
-// parabola's vertex instead jumped where the third difference changes sign
-// and had a gradient like 1 / c3^2 on spans of near constant velocity (the
-// saturated ones), and the trust region stalled on both.
-double ConstraintG(const SpanConstraint& c, const std::array<double, 4>& p, double knot_period_s,
-                   std::array<double, 4>* gradient) {
-  const double t = c.target;
-  if (c.interior) {
-    const double h = 1.0 / knot_period_s;
-    const double b0 = 0.5 * h * (p[2] - p[0]), b1 = h * (p[2] - p[1]), b2 = 0.5 * h * (p[3] - p[1]);
-    const double s = b1 >= 0.0 ? 1.0 : -1.0;  // the other sign is far from its limit (h <= 0)
-    const double a = s * (b1 - b0), b = s * (b1 - b2);
-    double bump = 0.0, da = 0.0, db = 0.0;  // a b / (a + b) and its partials
-    if (a > 0.0 && b > 0.0) {
-      const double sum = a + b;
-      bump = a * b / sum;
-      da = b * b / (sum * sum);
-      db = a * a / (sum * sum);
-    }
-    if (gradient) {
-      // dh/db0 = s da, dh/db1 = s (1 - da - db), dh/db2 = s db; chained with db/dp
-      const double g0 = s * da / t, g1 = s * (1.0 - da - db) / t, g2 = s * db / t;
-      *gradient = {-0.5 * h * g0, -h * g1 - 0.5 * h * g2, 0.5 * h * g0 + h * g1, 0.5 * h * g2};
-    }
-    return (s * b1 - bump - t) / t;
-  }
-  const std::array<double, 4> k = PointCoefficients(c, knot_period_s);
-  const double value = k[0] * p[0] + k[1] * p[1] + k[2] * p[2] + k[3] * p[3];
-  if (gradient)
-    for (int i = 0; i < 4; ++i) (*gradient)[i] = (value >= 0.0 ? 1.0 : -1.0) * k[i] / t;
-  return (std::abs(value) - t) / t;
-}
-
-// The peak a constraint bounds, for the report: |value| at a point
-// constraint, the exact peak of |q̇| over the span for an interior one;
-// u: where.
-double ConstraintPeak(const SpanConstraint& c, const std::array<double, 4>& p, double knot_period_s, double* u) {
-  if (c.interior) {
-    const SpanPolynomial poly = SpanCoefficients(p[0], p[1], p[2], p[3]);
-    *u = VelocityPeakU(poly);
-    return std::abs(poly.DerivativeU(*u)) / knot_period_s;
-  }
-  *u = c.u;
-  const std::array<double, 4> k = PointCoefficients(c, knot_period_s);
-  return std::abs(k[0] * p[0] + k[1] * p[1] + k[2] * p[2] + k[3] * p[3]);
-}
-
-// Augmented Lagrangian residuals sqrt(mu) max(0, g + lambda/mu) of the
-// constraints of one span of one joint, g = (|value| - target) / target.
-class SpanLimitCost : public ceres::CostFunction {
- public:
-  SpanLimitCost(SpanParams params, std::vector<int> constraint_ids, const std::vector<SpanConstraint>* all,
-                const std::vector<double>* lambda, const double* mu, double knot_period_s)
-      : params_(std::move(params)),
-        ids_(std::move(constraint_ids)),
-        all_(all),
-        lambda_(lambda),
-        mu_(mu),
-        knot_period_s_(knot_period_s) {
-    set_num_residuals(static_cast<int>(ids_.size()));
-    for (size_t b = 0; b < params_.vars.size(); ++b) mutable_parameter_block_sizes()->push_back(1);
-  }
-  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
-    const std::array<double, 4> p = PointsFrom(params_, 0, parameters);
-    const double mu = *mu_;
-    const double sqrt_mu = std::sqrt(mu);
-    const int nb = static_cast<int>(params_.vars.size());
-    for (size_t r = 0; r < ids_.size(); ++r) {
-      const SpanConstraint& c = (*all_)[ids_[r]];
-      std::array<double, 4> dg{};
-      const double a = ConstraintG(c, p, knot_period_s_, &dg) + (*lambda_)[ids_[r]] / mu;
-      residuals[r] = a > 0.0 ? sqrt_mu * a : 0.0;
-      if (!jacobians) continue;
-      for (int b = 0; b < nb; ++b)
-        if (jacobians[b]) jacobians[b][r] = 0.0;
-      if (a <= 0.0) continue;
-      for (int i = 0; i < 4; ++i)
-        if (params_.slot[0][i] >= 0 && jacobians[params_.slot[0][i]])
-          jacobians[params_.slot[0][i]][r] += sqrt_mu * dg[i];
-    }
-    return true;
-  }
-
- private:
-  SpanParams params_;
-  std::vector<int> ids_;
-  const std::vector<SpanConstraint>* all_;
-  const std::vector<double>* lambda_;
-  const double* mu_;
-  double knot_period_s_;
-};
-
-// A joint with a torque limit: row of the torque constraint.
-struct TorqueRow {
-  int robot_index = 0;
-  int spline_joint = 0;
-  double limit = 0.0;
-  double target = 0.0;
-};
-
-// One torque sample: its span, the unknowns it depends on, and the cache
-// the evaluation callback fills.
-struct TorqueSampleData {
-  int grid_index = 0;
-  SampleWeight weight;
-  SpanParams params;         // joints with unknowns in the span
-  std::vector<int> columns;  // robot index of params.joints
-  Eigen::VectorXd tau;       // exact τ at the current point, robot order [N m] (callback)
-  // Jacobian at the outer iterate x0 (frozen during an inner solve)
-  Eigen::VectorXd tau0;      // rows [N m]
-  Eigen::MatrixXd jac;       // rows x vars, dτ/dx
-  Eigen::VectorXd x0;        // vars
-};
-
-// One hand sample of thesis eq. (5.2).
-struct HandSampleData {
-  Side side = Side::kRight;
-  SampleWeight weight;
-  Eigen::Vector3d target;
-  SpanParams params;         // arm joints with unknowns in the span
-  std::vector<int> columns;  // robot index of params.joints
-  Eigen::Vector3d fk;
-  Eigen::MatrixXd jac;       // 3 x vars
-  bool jac_valid = false;
-};
-
-// Torque limits of some rows of one sample: τ and its chain-rule Jacobian
-// exact at every evaluation (computed by the evaluation callback on both
-// threads). Rows are grouped by the unknowns they really depend on (an arm's
-// torque does not see the other arm), which keeps the normal equations sparse.
-class TorqueCost : public ceres::CostFunction {
- public:
-  TorqueCost(const TorqueSampleData* data, std::vector<int> rows, std::vector<int> robot_rows, std::vector<int> cols,
-             std::vector<double> target, std::vector<const double*> lambda, const double* mu)
-      : data_(data),
-        rows_(std::move(rows)),
-        robot_rows_(std::move(robot_rows)),
-        cols_(std::move(cols)),
-        target_(std::move(target)),
-        lambda_(std::move(lambda)),
-        mu_(mu) {
-    for (int c : cols_) vars_.push_back(data_->params.vars[c]);
-    set_num_residuals(static_cast<int>(target_.size()));
-    for (size_t b = 0; b < vars_.size(); ++b) mutable_parameter_block_sizes()->push_back(1);
-  }
-  const std::vector<int>& vars() const { return vars_; }
-  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
-    const double mu = *mu_;
-    const double sqrt_mu = std::sqrt(mu);
-    const int nb = static_cast<int>(vars_.size());
-    const int nr = static_cast<int>(target_.size());
-    for (int r = 0; r < nr; ++r) {
-      const double tau = data_->tau[robot_rows_[r]];
-      const double a = (std::abs(tau) - target_[r]) / target_[r] + *lambda_[r] / mu;
-      residuals[r] = a > 0.0 ? sqrt_mu * a : 0.0;
-      if (!jacobians) continue;
-      const double f = a > 0.0 ? sqrt_mu * (tau >= 0.0 ? 1.0 : -1.0) / target_[r] : 0.0;
-      for (int b = 0; b < nb; ++b)
-        if (jacobians[b]) jacobians[b][r] = f * data_->jac(rows_[r], cols_[b]);
-    }
-    return true;
-  }
-
- private:
-  const TorqueSampleData* data_;
-  std::vector<int> rows_, robot_rows_, cols_;
-  std::vector<int> vars_;
-  std::vector<double> target_;
-  std::vector<const double*> lambda_;
-  const double* mu_;
-};
-
-class HandCost : public ceres::CostFunction {
- public:
-  HandCost(const HandSampleData* data, double sqrt_weight) : data_(data), sqrt_weight_(sqrt_weight) {
-    set_num_residuals(3);
-    for (size_t b = 0; b < data_->params.vars.size(); ++b) mutable_parameter_block_sizes()->push_back(1);
-  }
-  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
-    for (int i = 0; i < 3; ++i) residuals[i] = sqrt_weight_ * (data_->fk[i] - data_->target[i]);
-    if (!jacobians) return true;
-    if (!data_->jac_valid) return false;
-    for (size_t b = 0; b < data_->params.vars.size(); ++b)
-      if (jacobians[b])
-        for (int i = 0; i < 3; ++i) jacobians[b][i] = sqrt_weight_ * data_->jac(i, b);
-    return true;
-  }
-
- private:
-  const HandSampleData* data_;
-  double sqrt_weight_;
-};
-
-// Angle limit of one unknown in the augmented Lagrangian: lower' <= x <= upper'
-// where lower', upper' are the buffered bounds moved inside by the margin.
-// Residuals sqrt(mu) max(0, g + lambda/mu) with g = (lower' - x) / range and
-// (x - upper') / range, normalized by the joint's range like the other limits.
-class BoundCost : public ceres::SizedCostFunction<2, 1> {
- public:
-  BoundCost(double lower, double upper, double range, const double* lambda, const double* mu)
-      : lower_(lower), upper_(upper), range_(range), lambda_(lambda), mu_(mu) {}
-  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
-    const double x = parameters[0][0], mu = *mu_, sqrt_mu = std::sqrt(mu);
-    const double a_lo = (lower_ - x) / range_ + lambda_[0] / mu, a_hi = (x - upper_) / range_ + lambda_[1] / mu;
-    residuals[0] = a_lo > 0.0 ? sqrt_mu * a_lo : 0.0;
-    residuals[1] = a_hi > 0.0 ? sqrt_mu * a_hi : 0.0;
-    if (jacobians && jacobians[0]) {
-      jacobians[0][0] = a_lo > 0.0 ? -sqrt_mu / range_ : 0.0;
-      jacobians[0][1] = a_hi > 0.0 ? sqrt_mu / range_ : 0.0;
-    }
-    return true;
-  }
-
- private:
-  double lower_, upper_, range_;
-  const double* lambda_;  // [lower, upper]
-  const double* mu_;
-};
+std::string Format(const char* fmt, double a) { return FormatValue(fmt, a); }
 
 // The whole problem: data, constraints, multipliers and the callback state.
 class AlmProblem : public ceres::EvaluationCallback {
  public:
-  AlmProblem(const SolverInput& input, const ProblemLayout& layout) : in_(input), layout_(layout) {
-    const CubicSpline& s = layout_.start;
-    const RobotModel& robot = *in_.robot;
-    const FitOptions& opt = *in_.options;
-    const int nj = s.num_joints();
-    knot_period_s_ = s.knot_period_s();
-    // robot joints of the spline
-    for (int j = 0; j < nj; ++j) {
-      const int r = robot.JointIndex(s.joint_names()[j]);
-      if (r < 0)
-        throw std::invalid_argument("fit: joint " + s.joint_names()[j] + " of the reference is not in the model " +
-                                    robot.path());
-      robot_index_.push_back(r);
-    }
-    // dynamics: the caller's instance for thread 0, clones for the others
-    const int threads = std::max(1, opt.num_threads);
-    dynamics_.push_back(in_.dynamics);
-    for (int t = 1; t < threads; ++t) {
-      clones_.push_back(in_.dynamics->Clone());
-      dynamics_.push_back(clones_.back().get());
-    }
-    BuildData();
-    BuildBounds();
-    if (in_.enforce_limits) {
-      BuildSpanConstraints();
-      BuildTorque();
-      if (opt.limits.collision_margin_m)
-        collision_ = std::make_unique<CollisionFamily>(layout_, robot_index_, robot, *opt.limits.collision_margin_m,
-                                                       in_.reference->rate_hz, opt.limit_margin, threads, &mu_);
-    }
-    BuildHands();
-  }
-
-  int num_threads() const { return static_cast<int>(dynamics_.size()); }
-  std::vector<std::string>& infeasible() { return infeasible_; }
-
-  // thesis eq. (5.1) blocks, one per joint and span with unknowns
-  void BuildData() {
-    const JointTrajectory& ref = *in_.reference;
-    const CubicSpline& s = layout_.start;
-    const std::vector<SampleWeight> w =
-        ComputeSampleWeights(s.t0_s(), s.knot_period_s(), s.num_spans(), ref.t0_s, ref.rate_hz, ref.num_samples());
-    std::vector<std::vector<int>> by_span(s.num_spans());
-    for (int n = 0; n < ref.num_samples(); ++n) by_span[w[n].span].push_back(n);
-    for (int j = 0; j < s.num_joints(); ++j) {
-      const int col = ref.JointIndex(s.joint_names()[j]);
-      if (col < 0) continue;
-      for (int k = 0; k < s.num_spans(); ++k) {
-        if (by_span[k].empty() || !layout_.SpanHasVars(j, k)) continue;
-        std::vector<std::array<double, 4>> weights;
-        std::vector<double> theta;
-        for (int n : by_span[k]) {
-          weights.push_back(w[n].value);
-          theta.push_back(ref.angles(n, col));
-        }
-        auto cost = std::make_unique<SpanDataCost>(MakeSpanParams(layout_, {j}, k, false), weights, theta);
-        if (cost->empty()) continue;
-        data_costs_.push_back(std::move(cost));
-        data_vars_.push_back(MakeSpanParams(layout_, {j}, k, false).vars);
-      }
-    }
-  }
-
-  // angle limit: the unknowns bounded to [lower + buffer, upper - buffer]
-  void BuildBounds() {
-    const LimitOptions& lim = in_.options->limits;
-    const CubicSpline& s = layout_.start;
-    lower_.assign(layout_.num_vars, -std::numeric_limits<double>::infinity());
-    upper_.assign(layout_.num_vars, std::numeric_limits<double>::infinity());
-    if (!lim.angle_buffer_rad) return;
-    const double buf = *lim.angle_buffer_rad;
-    std::vector<bool> reported(s.num_joints(), false);
-    for (int j = 0; j < s.num_joints(); ++j) {
-      const JointInfo& info = in_.robot->joints()[robot_index_[j]];
-      const double lo = info.range_lower + buf, hi = info.range_upper - buf;
-      bool has_vars = false;
-      for (int i = 0; i < s.num_control_points(); ++i) has_vars |= layout_.var(i, j) >= 0;
-      if (!has_vars) continue;
-      if (lo > hi) {
-        infeasible_.push_back("infeasible: " + info.name + " at t=" + Format("%.3f", s.t0_s()) +
-                              " s: buffered range [" + Format("%.4f", lo) + ", " + Format("%.4f", hi) +
-                              "] rad is empty (angle_buffer_rad " + Format("%.4f", buf) + ")");
-        continue;
-      }
-      // fixed control points of a joint being optimized must lie inside too
-      for (int i = 0; i < s.num_control_points() && !reported[j]; ++i) {
-        if (layout_.var(i, j) >= 0) continue;
-        const double p = s.control_points()(i, j);
-        if (p < lo - kBoundTouch || p > hi + kBoundTouch) {
-          const double by = p < lo ? lo - p : p - hi;
-          const double t = s.t0_s() + std::clamp(i - 1, 0, s.num_spans()) * s.knot_period_s();
-          infeasible_.push_back("infeasible: " + info.name + " at t=" + Format("%.3f", t) +
-                                " s: fixed control point p" + std::to_string(i) + " = " + Format("%.4f", p) +
-                                " rad outside [" + Format("%.4f", lo) + ", " + Format("%.4f", hi) + "] by " +
-                                Format("%.4g", by) + " rad");
-          reported[j] = true;
-        }
-      }
-      for (int v = 0; v < layout_.num_vars; ++v)
-        if (layout_.var_joint[v] == j) {
-          lower_[v] = lo;
-          upper_[v] = hi;
-        }
+  AlmProblem(const SolverInput& input, const ProblemLayout& layout)
+      : in_(input), layout_(layout), p_(input, layout) {
+    for (const DataBlock& b : p_.data) {
+      data_costs_.push_back(std::make_unique<SpanDataCost>(b));
+      data_vars_.push_back(b.params.vars);
     }
     lambda_bound_.assign(2 * layout_.num_vars, 0.0);
-    for (int v = 0; v < layout_.num_vars; ++v) {
-      if (!std::isfinite(lower_[v])) continue;
-      const double inset = 0.1 * in_.options->limit_margin * (upper_[v] - lower_[v]);
-      bound_vars_.push_back(v);
-      bound_costs_.push_back(std::make_unique<BoundCost>(lower_[v] + inset, upper_[v] - inset,
-                                                         std::max(upper_[v] - lower_[v], 1e-9),
+    for (int v : bound_vars_)
+      bound_costs_.push_back(std::make_unique<BoundCost>(p_.AimLower(v), p_.AimUpper(v), p_.BoundRange(v),
                                                          &lambda_bound_[2 * v], &mu_));
-    }
-  }
-
-  // velocity (exact or thesis points) and acceleration (knots), per span with unknowns
-  void BuildSpanConstraints() {
-    const LimitOptions& lim = in_.options->limits;
-    const CubicSpline& s = layout_.start;
-    const int ns = s.num_spans();
-    for (int j = 0; j < s.num_joints(); ++j) {
-      const JointInfo& info = in_.robot->joints()[robot_index_[j]];
-      const bool vel = lim.velocity_scale.has_value();
-      const bool acc = lim.acceleration_limit.has_value();
-      if (!vel && !acc) continue;
-      bool any = false;
-      for (int k = 0; k < ns; ++k) any |= layout_.SpanHasVars(j, k);
-      if (!any) continue;
-      for (int k = 0; k < ns; ++k) {
-        if (!layout_.SpanHasVars(j, k)) continue;
-        const bool last_edge = k == ns - 1 || !layout_.SpanHasVars(j, k + 1);
-        std::vector<int> ids;
-        auto add = [&](int order, double u, bool interior, double limit) {
-          SpanConstraint c;
-          c.joint = j;
-          c.span = k;
-          c.order = order;
-          c.u = u;
-          c.interior = interior;
-          c.limit = limit;
-          c.target = (1.0 - in_.options->limit_margin) * limit;
-          ids.push_back(static_cast<int>(constraints_.size()));
-          constraints_.push_back(c);
-        };
-        if (vel) {
-          const double v = *lim.velocity_scale * info.velocity_limit;
-          if (lim.velocity_mode == VelocityMode::kExact) {
-            add(1, 0.0, false, v);  // knot k
-            if (last_edge) add(1, 1.0, false, v);
-            add(1, 0.0, true, v);  // between the knots
-          } else {
-            add(1, 0.0, false, v);  // thesis eq. (5.6), begin
-            add(1, 0.5, false, v);  // thesis eq. (5.7), middle
-          }
-        }
-        if (acc) {
-          add(2, 0.0, false, *lim.acceleration_limit);  // thesis eq. (5.16)
-          if (last_edge) add(2, 1.0, false, *lim.acceleration_limit);
-        }
-        limit_costs_.push_back(std::make_unique<SpanLimitCost>(MakeSpanParams(layout_, {j}, k, false), ids,
-                                                               &constraints_, &lambda_span_, &mu_, knot_period_s_));
-        limit_vars_.push_back(MakeSpanParams(layout_, {j}, k, false).vars);
-      }
+    for (const SpanConstraintGroup& g : p_.span_groups) {
+      limit_costs_.push_back(
+          std::make_unique<SpanLimitCost>(g.params, g.ids, &constraints_, &lambda_span_, &mu_, knot_period_s_));
+      limit_vars_.push_back(g.params.vars);
     }
     lambda_span_.assign(constraints_.size(), 0.0);
-  }
-
-  // torque rows (optimized joints) and samples (every 200 Hz sample or knots)
-  void BuildTorque() {
-    const LimitOptions& lim = in_.options->limits;
-    if (!lim.torque_scale) return;
-    const CubicSpline& s = layout_.start;
-    for (int j = 0; j < s.num_joints(); ++j) {
-      bool has_vars = false;
-      for (int i = 0; i < s.num_control_points(); ++i) has_vars |= layout_.var(i, j) >= 0;
-      if (!has_vars) continue;
-      TorqueRow row;
-      row.robot_index = robot_index_[j];
-      row.spline_joint = j;
-      row.limit = TorqueLimit(lim, row.robot_index, in_.robot->joints()[row.robot_index].effort_limit);
-      row.target = (1.0 - in_.options->limit_margin) * row.limit;
-      torque_rows_.push_back(row);
-    }
-    if (torque_rows_.empty()) return;
-    const double rate = in_.reference->rate_hz;
-    if (lim.torque_samples == TorqueSamples::kAll) {
-      const int n = static_cast<int>(std::floor((s.end_time_s() - s.t0_s()) * rate + 1e-9)) + 1;
-      grid_ = ComputeSampleWeights(s.t0_s(), s.knot_period_s(), s.num_spans(), s.t0_s(), rate, n);
-    } else {
-      grid_ = ComputeSampleWeights(s.t0_s(), s.knot_period_s(), s.num_spans(), s.t0_s(), 1.0 / s.knot_period_s(),
-                                   s.num_spans() + 1);
-    }
-    std::vector<int> all(s.num_joints());
-    for (int j = 0; j < s.num_joints(); ++j) all[j] = j;
-    torque_of_grid_.assign(grid_.size(), -1);
-    for (size_t g = 0; g < grid_.size(); ++g) {
-      if (!layout_.SpanHasAnyVars(grid_[g].span)) continue;
-      auto d = std::make_unique<TorqueSampleData>();
-      d->grid_index = static_cast<int>(g);
-      d->weight = grid_[g];
-      d->params = MakeSpanParams(layout_, all, grid_[g].span, true);
-      for (int j : d->params.joints) d->columns.push_back(robot_index_[j]);
-      torque_of_grid_[g] = static_cast<int>(torque_data_.size());
-      torque_data_.push_back(std::move(d));
-    }
     lambda_tau_.assign(grid_.size() * torque_rows_.size(), 0.0);
-  }
-
-  // thesis eq. (5.2): hand samples on the configured intervals
-  void BuildHands() {
-    const HandOptions& hand = in_.options->hand;
-    if (!in_.hands || hand.intervals_s.empty() || hand.weight <= 0.0) return;
-    const JointTrajectory& ref = *in_.reference;
-    const CubicSpline& s = layout_.start;
-    const std::vector<SampleWeight> w =
-        ComputeSampleWeights(s.t0_s(), s.knot_period_s(), s.num_spans(), ref.t0_s, ref.rate_hz, ref.num_samples());
-    for (int side = 0; side < 2; ++side) {
-      const Eigen::MatrixXd& targets = side == 0 ? in_.hands->right : in_.hands->left;
-      if (targets.rows() != ref.num_samples() || targets.cols() != 3) continue;
-      // the hand's chain in the chest frame: that arm's joints
-      const std::string prefix = side == 0 ? "RARM_" : "LARM_";
-      std::vector<int> chain;
-      for (int j = 0; j < s.num_joints(); ++j)
-        if (s.joint_names()[j].rfind(prefix, 0) == 0) chain.push_back(j);
-      for (int n = 0; n < ref.num_samples(); ++n) {
-        const double t = ref.time(n);
-        const bool inside = std::any_of(hand.intervals_s.begin(), hand.intervals_s.end(),
-                                        [t](const std::pair<double, double>& iv) {
-                                          return t >= iv.first - 1e-12 && t <= iv.second + 1e-12;
-                                        });
-        if (!inside) continue;
-        auto d = std::make_unique<HandSampleData>();
-        d->side = side == 0 ? Side::kRight : Side::kLeft;
-        d->weight = w[n];
-        d->target = targets.row(n).transpose();
-        d->params = MakeSpanParams(layout_, chain, w[n].span, true);
-        if (d->params.vars.empty()) continue;
-        for (int j : d->params.joints) d->columns.push_back(robot_index_[j]);
-        hand_data_.push_back(std::move(d));
-      }
-    }
-    const double sqrt_w = std::sqrt(hand.weight);
+    if (in_.enforce_limits) collision_ = p_.MakeCollision(&mu_);
+    const double sqrt_w = std::sqrt(in_.options->hand.weight);
     for (const auto& d : hand_data_) hand_costs_.push_back(std::make_unique<HandCost>(d.get(), sqrt_w));
   }
 
-  // q, q̇, q̈ of every robot joint at a sample for unknowns x
-  void SampleState(const std::vector<double>& x, const SampleWeight& w, Eigen::VectorXd* q, Eigen::VectorXd* qd,
-                   Eigen::VectorXd* qdd) const {
-    const int n = in_.robot->num_joints();
-    q->setZero(n);
-    qd->setZero(n);
-    qdd->setZero(n);
-    double p[4];
-    for (int j = 0; j < layout_.start.num_joints(); ++j) {
-      layout_.SpanPoints(x, j, w.span, p);
-      const int r = robot_index_[j];
-      for (int c = 0; c < 4; ++c) {
-        (*q)[r] += w.value[c] * p[c];
-        (*qd)[r] += w.velocity[c] * p[c];
-        (*qdd)[r] += w.acceleration[c] * p[c];
-      }
-    }
-  }
-
-  // dτ/dx for one torque sample: the chain rule mapped onto its unknowns
-  void TorqueJacobian(InverseDynamics& dyn, TorqueSampleData& d, const Eigen::VectorXd& q,
-                      const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd) const {
-    Eigen::MatrixXd dq, dqd, mass;
-    Eigen::VectorXd tau;
-    TorqueAndPartials(dyn, q, qd, qdd, d.columns, &tau, &dq, &dqd, &mass);
-    std::vector<int> rows;
-    for (const TorqueRow& r : torque_rows_) rows.push_back(r.robot_index);
-    d.tau = tau;
-    d.tau0.resize(rows.size());
-    for (size_t r = 0; r < rows.size(); ++r) d.tau0[r] = tau[rows[r]];
-    d.x0.resize(d.params.vars.size());
-    for (size_t b = 0; b < d.params.vars.size(); ++b) d.x0[b] = (*x_)[d.params.vars[b]];
-    const Eigen::MatrixXd jp = ChainRuleJacobian(dq, dqd, mass, d.weight, rows);
-    d.jac = Eigen::MatrixXd::Zero(rows.size(), d.params.vars.size());
-    for (size_t jj = 0; jj < d.params.joints.size(); ++jj)
-      for (int c = 0; c < 4; ++c)
-        if (d.params.slot[jj][c] >= 0) d.jac.col(d.params.slot[jj][c]) += jp.col(4 * jj + c);
-  }
+  int num_threads() const { return p_.num_threads(); }
+  std::vector<std::string>& infeasible() { return infeasible_; }
 
   bool AnyTorqueRowActive(const TorqueSampleData& d) const {
     const size_t base = static_cast<size_t>(d.grid_index) * torque_rows_.size();
@@ -669,12 +97,7 @@ class AlmProblem : public ceres::EvaluationCallback {
   // builds the cost blocks of its rows near their limit.
   void LinearizeTorque(std::vector<double>* x) {
     x_ = x;
-    ParallelFor(static_cast<int>(active_.size()), num_threads(), [&](int t, int i) {
-      TorqueSampleData& d = *torque_data_[active_[i]];
-      Eigen::VectorXd q, qd, qdd;
-      SampleState(*x, d.weight, &q, &qd, &qdd);
-      TorqueJacobian(*dynamics_[t], d, q, qd, qdd);
-    });
+    p_.LinearizeTorque(*x, active_);
     torque_costs_.clear();
     const size_t nr = torque_rows_.size();
     for (int i : active_) {
@@ -684,7 +107,7 @@ class AlmProblem : public ceres::EvaluationCallback {
       std::map<std::vector<int>, std::vector<int>> groups;
       for (size_t r = 0; r < nr; ++r) {
         const TorqueRow& row = torque_rows_[r];
-        if (!(forced_[i] || lambda_tau_[base + r] > 0.0 || std::abs(d.tau0[r]) >= kTorqueScreenRatio * row.limit))
+        if (!(forced_[i] || lambda_tau_[base + r] > 0.0 || FitProblem::TorqueNearLimit(d.tau0[r], row)))
           continue;
         std::vector<int> cols;
         for (int b = 0; b < d.jac.cols(); ++b)
@@ -707,26 +130,6 @@ class AlmProblem : public ceres::EvaluationCallback {
     }
   }
 
-  void HandEvaluate(HandSampleData& d, bool jacobian) const {
-    Eigen::VectorXd q, qd, qdd;
-    SampleState(*x_, d.weight, &q, &qd, &qdd);
-    d.fk = in_.robot->HandPosition(d.side, q);
-    d.jac_valid = false;
-    if (!jacobian) return;
-    // forward kinematics Jacobian by forward differences, chained with B0
-    d.jac = Eigen::MatrixXd::Zero(3, d.params.vars.size());
-    for (size_t jj = 0; jj < d.params.joints.size(); ++jj) {
-      const int r = d.columns[jj];
-      const double h = kTorqueFdStep * std::max(1.0, std::abs(q[r]));
-      Eigen::VectorXd qh = q;
-      qh[r] += h;
-      const Eigen::Vector3d dfk = (in_.robot->HandPosition(d.side, qh) - d.fk) / h;
-      for (int c = 0; c < 4; ++c)
-        if (d.params.slot[jj][c] >= 0) d.jac.col(d.params.slot[jj][c]) += dfk * d.weight.value[c];
-    }
-    d.jac_valid = true;
-  }
-
   // ceres::EvaluationCallback: the hand term (forward kinematics) for the
   // current point, both threads, fixed partition (deterministic)
   void PrepareForEvaluation(bool evaluate_jacobians, bool new_evaluation_point) override {
@@ -734,10 +137,10 @@ class AlmProblem : public ceres::EvaluationCallback {
       ParallelFor(static_cast<int>(active_.size()), num_threads(), [&](int t, int i) {
         TorqueSampleData& d = *torque_data_[active_[i]];
         Eigen::VectorXd q, qd, qdd;
-        SampleState(*x_, d.weight, &q, &qd, &qdd);
+        p_.SampleState(*x_, d.weight, &q, &qd, &qdd);
         d.tau = dynamics_[t]->Compute(q, qd, qdd);
         // the Jacobian only where some torque residual is active (else it is zero)
-        if (evaluate_jacobians && AnyTorqueRowActive(d)) TorqueJacobian(*dynamics_[t], d, q, qd, qdd);
+        if (evaluate_jacobians && AnyTorqueRowActive(d)) p_.TorqueJacobian(*dynamics_[t], d, *x_);
       });
     }
     // distances at every new point, their gradients only when Ceres asks for Jacobians
@@ -746,21 +149,12 @@ class AlmProblem : public ceres::EvaluationCallback {
       ParallelFor(static_cast<int>(hand_data_.size()), num_threads(), [&](int, int i) {
         HandSampleData& d = *hand_data_[i];
         if (!new_evaluation_point && d.jac_valid) return;
-        HandEvaluate(d, evaluate_jacobians);
+        p_.HandEvaluate(d, *x_, evaluate_jacobians);
       });
     }
   }
 
-  // τ at every grid sample for x (both threads)
-  Eigen::MatrixXd AllTorques(const std::vector<double>& x) {
-    Eigen::MatrixXd tau(grid_.size(), in_.robot->num_joints());
-    ParallelFor(static_cast<int>(grid_.size()), num_threads(), [&](int t, int g) {
-      Eigen::VectorXd q, qd, qdd;
-      SampleState(x, grid_[g], &q, &qd, &qdd);
-      tau.row(g) = dynamics_[t]->Compute(q, qd, qdd).transpose();
-    });
-    return tau;
-  }
+  Eigen::MatrixXd AllTorques(const std::vector<double>& x) { return p_.AllTorques(x); }
 
   // Worst violation of one kind of limit on one joint, for the report.
   struct Worst {
@@ -784,8 +178,8 @@ class AlmProblem : public ceres::EvaluationCallback {
     const CubicSpline& s = layout_.start;
     for (size_t i = 0; i < bound_vars_.size(); ++i) {
       const int v = bound_vars_[i];
-      const double range = std::max(upper_[v] - lower_[v], 1e-9);
-      const double inset = 0.1 * in_.options->limit_margin * (upper_[v] - lower_[v]);
+      const double range = p_.BoundRange(v);
+      const double inset = p_.BoundInset(v);
       const double g_lo = (lower_[v] + inset - x[v]) / range, g_hi = (x[v] - upper_[v] + inset) / range;
       max_g = std::max({max_g, g_lo, g_hi});
       family_g_[0] = std::max({family_g_[0], g_lo, g_hi});
@@ -874,7 +268,7 @@ class AlmProblem : public ceres::EvaluationCallback {
       for (size_t r = 0; r < nr && !keep; ++r) {
         const TorqueRow& row = torque_rows_[r];
         keep = forced_[i] || lambda_tau_[g * nr + r] > 0.0 ||
-               std::abs(last_tau_(g, row.robot_index)) >= kTorqueScreenRatio * row.limit;
+               FitProblem::TorqueNearLimit(last_tau_(g, row.robot_index), row);
       }
       if (keep) active_.push_back(static_cast<int>(i));
     }
@@ -1073,27 +467,30 @@ class AlmProblem : public ceres::EvaluationCallback {
  private:
   const SolverInput& in_;
   const ProblemLayout& layout_;
-  double knot_period_s_ = 0.2;
-  std::vector<int> robot_index_;
-  std::vector<InverseDynamics*> dynamics_;
-  std::vector<std::unique_ptr<InverseDynamics>> clones_;
-  std::vector<std::string> infeasible_;
-  std::vector<double> lower_, upper_;
+  FitProblem p_;  // the statement (fit/problem.h); the names below are views of it
+  const double& knot_period_s_ = p_.knot_period_s;
+  const std::vector<int>& robot_index_ = p_.robot_index;
+  const std::vector<InverseDynamics*>& dynamics_ = p_.dynamics;
+  std::vector<std::string>& infeasible_ = p_.infeasible;
+  const std::vector<double>& lower_ = p_.lower;
+  const std::vector<double>& upper_ = p_.upper;
+  const std::vector<int>& bound_vars_ = p_.bound_vars;
+  const std::vector<SpanConstraint>& constraints_ = p_.constraints;
+  const std::vector<TorqueRow>& torque_rows_ = p_.torque_rows;
+  const std::vector<SampleWeight>& grid_ = p_.grid;
+  const std::vector<int>& torque_of_grid_ = p_.torque_of_grid;
+  std::vector<std::unique_ptr<TorqueSampleData>>& torque_data_ = p_.torque_data;
+  std::vector<std::unique_ptr<HandSampleData>>& hand_data_ = p_.hand_data;
+
   std::vector<double> lambda_bound_;  // [2 v] lower, [2 v + 1] upper
-  std::vector<int> bound_vars_;
   std::vector<std::unique_ptr<BoundCost>> bound_costs_;
 
   std::vector<std::unique_ptr<SpanDataCost>> data_costs_;
   std::vector<std::vector<int>> data_vars_;
-  std::vector<SpanConstraint> constraints_;
   std::vector<std::unique_ptr<SpanLimitCost>> limit_costs_;
   std::vector<std::vector<int>> limit_vars_;
   std::vector<double> lambda_span_;
 
-  std::vector<TorqueRow> torque_rows_;
-  std::vector<SampleWeight> grid_;
-  std::vector<int> torque_of_grid_;
-  std::vector<std::unique_ptr<TorqueSampleData>> torque_data_;
   std::vector<std::unique_ptr<TorqueCost>> torque_costs_;
   std::vector<double> lambda_tau_;
   std::vector<int> active_;
@@ -1103,7 +500,6 @@ class AlmProblem : public ceres::EvaluationCallback {
   std::unique_ptr<CollisionFamily> collision_;  // null: no collision limit
   std::map<int, CollisionFamily::Worst> collision_worst_;
 
-  std::vector<std::unique_ptr<HandSampleData>> hand_data_;
   std::vector<std::unique_ptr<HandCost>> hand_costs_;
 
   double mu_ = kMuStart;
@@ -1132,67 +528,6 @@ SolverOutput SolveAlm(const SolverInput& input, const ProblemLayout& layout, std
     return out;
   }
   return problem.Run(std::move(x0));
-}
-
-void FitJointLeastSquares(const JointTrajectory& reference, const ProblemLayout& layout, int joint,
-                          std::vector<double>* x) {
-  const CubicSpline& s = layout.start;
-  const int col = reference.JointIndex(s.joint_names()[joint]);
-  if (col < 0) return;
-  std::vector<int> vars;
-  for (int v = 0; v < layout.num_vars; ++v)
-    if (layout.var_joint[v] == joint) vars.push_back(v);
-  if (vars.empty()) return;
-  const int first = vars.front();
-  const int nv = static_cast<int>(vars.size());
-  const std::vector<SampleWeight> w = ComputeSampleWeights(s.t0_s(), s.knot_period_s(), s.num_spans(), reference.t0_s,
-                                                           reference.rate_hz, reference.num_samples());
-  // normal equations of thesis eq. (5.1) for this joint
-  std::vector<Eigen::Triplet<double>> triplets;
-  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(nv);
-  Eigen::VectorXd diag = Eigen::VectorXd::Zero(nv);
-  for (int n = 0; n < reference.num_samples(); ++n) {
-    int idx[4];
-    double a[4] = {0, 0, 0, 0};
-    double fixed = 0.0;
-    for (int c = 0; c < 4; ++c) {
-      const int v = layout.var(w[n].span + c, joint);
-      idx[c] = v >= 0 ? v - first : -1;
-      if (v < 0) fixed += w[n].value[c] * s.control_points()(w[n].span + c, joint);
-    }
-    // merge tied control points onto their unknown
-    for (int c = 0; c < 4; ++c) {
-      if (idx[c] < 0) continue;
-      a[c] = w[n].value[c];
-      for (int e = 0; e < c; ++e)
-        if (idx[e] == idx[c]) {
-          a[e] += a[c];
-          a[c] = 0.0;
-          idx[c] = -1;
-          break;
-        }
-    }
-    const double b = reference.angles(n, col) - fixed;
-    for (int c = 0; c < 4; ++c) {
-      if (idx[c] < 0) continue;
-      rhs[idx[c]] += a[c] * b;
-      for (int e = 0; e < 4; ++e)
-        if (idx[e] >= 0) triplets.emplace_back(idx[c], idx[e], a[c] * a[e]);
-      diag[idx[c]] += a[c] * a[c];
-    }
-  }
-  // unknowns no sample sees keep their value (tiny Tikhonov term towards it)
-  for (int i = 0; i < nv; ++i) {
-    const double reg = diag[i] > 0.0 ? 1e-14 : 1.0;
-    triplets.emplace_back(i, i, reg);
-    rhs[i] += reg * (*x)[first + i];
-  }
-  Eigen::SparseMatrix<double> normal(nv, nv);
-  normal.setFromTriplets(triplets.begin(), triplets.end());
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(normal);
-  if (ldlt.info() != Eigen::Success) return;
-  const Eigen::VectorXd z = ldlt.solve(rhs);
-  for (int i = 0; i < nv; ++i) (*x)[first + i] = z[i];
 }
 
 }  // namespace odori::fit_internal

@@ -1,6 +1,7 @@
 // The augmented Lagrangian fit (solver `alm`, DESIGN.md §4), private to fit/.
 //
-// Unknowns are the tied control points of ProblemLayout. The objective is the
+// The problem is fit/problem.h's statement; its Ceres residuals are the thin
+// wrappers of fit/alm_costs.h. Unknowns are the tied control points of ProblemLayout. The objective is the
 // thesis objective (5.1) over every reference sample plus, on the configured
 // intervals, the hand term (5.2) as w |FK(q) - Pos|^2. Every limit is an
 // inequality g(x) <= 0 in one outer augmented Lagrangian loop, as residuals
@@ -15,7 +16,7 @@
 // only when every enforced peak is <= the limit itself and the multipliers are
 // complementary. Velocity in exact mode is bounded at the knots and, between
 // them, by one constraint per span on the quadratic's interior maximum (see
-// ConstraintG in alm_solver.cc). From a cold start the first round leaves
+// ConstraintG in fit/problem.cc). From a cold start the first round leaves
 // torque out when kinematic limits exist; torque samples over their target
 // after any round join every later one. After each solve the gradient of the inner problem
 // is checked (first-order optimality) and reported when large.
@@ -25,6 +26,7 @@
 #include <vector>
 
 #include "fit/fit_options.h"
+#include "fit/problem.h"
 #include "fit/problem_layout.h"
 #include "fit/solver_io.h"
 #include "motion/joint_trajectory.h"
@@ -33,17 +35,12 @@
 
 namespace odori::fit_internal {
 
-inline constexpr double kTorqueScreenRatio = 0.7;  // torque samples below this x limit are screened out
 inline constexpr double kKktTolerance = 1e-6;     // inner gradient (inf-norm) accepted as optimal
 
 // @pre layout.start spans the reference; joints of the layout are the
 // reference's joints (by name) and exist in the robot.
 SolverOutput SolveAlm(const SolverInput& input, const ProblemLayout& layout, std::vector<double> x0);
 
-// Unconstrained least squares of thesis eq. (5.1) for joint j alone (closed
-// form, sparse normal equations): the unknowns of joint j in layout order.
-// Joints without reference data keep their start values.
-void FitJointLeastSquares(const JointTrajectory& reference, const ProblemLayout& layout, int joint,
-                          std::vector<double>* x);
+// FitJointLeastSquares (the unconstrained start) is in fit/problem.h.
 
 }  // namespace odori::fit_internal

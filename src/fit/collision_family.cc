@@ -235,6 +235,9 @@ void CollisionFamily::Screen(const std::vector<double>& x) {
   // one residual per row, over the unknowns of the joints that move the pair
   costs_.clear();
   cost_vars_.clear();
+  row_sample_.clear();
+  row_index_.clear();
+  row_cols_.clear();
   const Eigen::MatrixXd& levers = collision_.front()->levers();
   for (int i : active_) {
     const Sample& s = *samples_[i];
@@ -250,11 +253,58 @@ void CollisionFamily::Screen(const std::vector<double>& x) {
       if (cols.empty()) continue;
       std::vector<int> vars;
       for (int c : cols) vars.push_back(s.params.vars[c]);
+      row_sample_.push_back(i);
+      row_index_.push_back(static_cast<int>(r));
+      row_cols_.push_back(cols);
       costs_.push_back(std::make_unique<CollisionCost>(&s, static_cast<int>(r), cols, target_m_,
                                                         &lambda_[static_cast<size_t>(i) * np + s.rows[r]], mu_));
       cost_vars_.push_back(std::move(vars));
     }
   }
+}
+
+void CollisionFamily::EvaluateRows(const std::vector<double>& x, bool gradients) {
+  ParallelFor(static_cast<int>(active_.size()), static_cast<int>(collision_.size()), [&](int t, int i) {
+    Sample& s = *samples_[active_[i]];
+    const Eigen::VectorXd q = PoseAt(x, s.weight);
+    const std::vector<PairDistance> near = collision_[t]->Near(q, gradients, &s.rows);
+    // both lists are in pair order
+    if (gradients) s.grad.setZero();
+    for (size_t r = 0, k = 0; r < s.rows.size(); ++r) {
+      while (k < near.size() && near[k].pair < s.rows[r]) ++k;
+      const bool found = k < near.size() && near[k].pair == s.rows[r];
+      s.d[r] = found ? near[k].distance_m : kCollisionQueryRadius;
+      if (!gradients || !found) continue;
+      for (size_t jj = 0; jj < s.params.joints.size(); ++jj) {
+        const double dq = near[k].gradient[s.columns[jj]];
+        for (int c = 0; c < 4; ++c)
+          if (s.params.slot[jj][c] >= 0) s.grad(static_cast<int>(r), s.params.slot[jj][c]) += dq * s.weight.value[c];
+      }
+    }
+    s.q_exact.resize(0);
+  });
+}
+
+double CollisionFamily::RowDistance(int row) const { return samples_[row_sample_[row]]->d[row_index_[row]]; }
+
+double CollisionFamily::RowGradient(int row, int b) const {
+  return samples_[row_sample_[row]]->grad(row_index_[row], row_cols_[row][b]);
+}
+
+int CollisionFamily::ForceViolated() {
+  const int np = num_pairs(), n = static_cast<int>(samples_.size());
+  std::vector<bool> is_row(samples_.size() * np, false);
+  for (int i : active_)
+    for (int p : samples_[i]->rows) is_row[static_cast<size_t>(i) * np + p] = forced_[static_cast<size_t>(i) * np + p] = true;
+  int broken = 0;
+  for (int i = 0; i < n; ++i)
+    for (int p = 0; p < np; ++p) {
+      if (is_row[static_cast<size_t>(i) * np + p] || last_d_(i, p) >= target_m_) continue;
+      ++broken;
+      for (int k = std::max(0, i - kCollisionMinimumSpread); k <= std::min(n - 1, i + kCollisionMinimumSpread); ++k)
+        forced_[static_cast<size_t>(k) * np + p] = true;
+    }
+  return broken;
 }
 
 }  // namespace odori::fit_internal

@@ -81,6 +81,22 @@ class CollisionFamily {
   const std::vector<std::unique_ptr<ceres::CostFunction>>& costs() const { return costs_; }
   const std::vector<std::vector<int>>& cost_vars() const { return cost_vars_; }
 
+  // For a solver that states the rows as constraints (ipopt): the screened
+  // rows of the last Screen, in the order of costs(); a row is
+  // d >= target_m(). EvaluateRows computes d (and dd/dx when `gradients`)
+  // exactly for every row at x; RowDistance/RowGradient read them.
+  int num_rows() const { return static_cast<int>(row_sample_.size()); }
+  void EvaluateRows(const std::vector<double>& x, bool gradients);
+  double RowDistance(int row) const;
+  // dd/dx_{cost_vars()[row][b]}
+  double RowGradient(int row, int b) const;
+  double target_m() const { return target_m_; }
+  // Keeps every current row in later screens and adds the (sample, pair)s of
+  // the last MeasureAll below the target that are not rows, with
+  // kCollisionMinimumSpread samples either side; returns how many broke
+  // outside the rows.
+  int ForceViolated();
+
   std::string PairName(int pair) const { return collision_.front()->pairs()[pair].name(); }
   double margin_m() const { return margin_m_; }
 
@@ -105,6 +121,8 @@ class CollisionFamily {
   std::vector<int> active_;                                 // samples with rows
   std::vector<std::unique_ptr<ceres::CostFunction>> costs_;
   std::vector<std::vector<int>> cost_vars_;
+  std::vector<int> row_sample_, row_index_;  // per cost: index into active_ samples_, row of that sample
+  std::vector<std::vector<int>> row_cols_;   // per cost: columns of the sample's grad
 };
 
 }  // namespace odori::fit_internal

@@ -18,7 +18,7 @@
 namespace odori {
 
 struct FitStats {
-  std::string solver;          // "alm" | "thesis" | "none"
+  std::string solver;          // "alm" | "ipopt" | "thesis" | "none"
   int outer_iterations = 0;    // augmented Lagrangian rounds (alm)
   int inner_iterations = 0;    // Ceres iterations summed
   double solve_time_s = 0.0;

@@ -1,12 +1,676 @@
 #include "fit/ipopt_solver.h"
 
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <map>
+#include <memory>
 #include <stdexcept>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+#include <IpTNLP.hpp>
+
+#include "fit/problem.h"
 
 namespace odori::fit_internal {
+namespace {
 
-// PLACEHOLDER while the IPOPT solver is being written (issue 14).
-SolverOutput SolveIpopt(const SolverInput&, const ProblemLayout&, std::vector<double>) {
-  throw std::logic_error("fit.solver ipopt: not built yet");
+using Ipopt::Index;
+using Ipopt::Number;
+
+constexpr double kInf = 1e19;         // IPOPT's default nlp_upper_bound_inf
+constexpr int kMaxPasses = 12;        // screen, solve, add what broke, re-solve
+constexpr int kMaxIterations = 3000;  // IPOPT iterations per pass
+constexpr double kTolerance = 1e-8;   // IPOPT tol (scaled NLP error)
+// Absolute violation of the normalized constraints accepted: far below the
+// margin (1e-4 by default) the targets sit inside the limits.
+constexpr double kConstraintTolerance = 1e-7;
+constexpr double kRatioTolerance = 1e-9;  // the certificate's peak/limit <= 1 + tol
+
+// One constraint of a pass: a span constraint (FitProblem::constraints; the
+// interior velocity one once per sign), a torque row of a sample, a collision
+// row (CollisionFamily row order). Values are normalized by the target.
+struct Constraint {
+  enum Kind { kSpan, kTorque, kCollision } kind = kSpan;
+  int id = 0;             // span: constraint id; torque: torque_data index; collision: row
+  int row = 0;            // span interior: 0 = +, 1 = - sign; torque: index into torque_rows
+  std::vector<int> cols;  // torque: columns of TorqueSampleData::jac
+  std::vector<int> vars;  // Jacobian columns (unknowns), unique
+  double lo = -kInf, hi = kInf;
+};
+// Warm-start key of a constraint: (kind, id, row); collision rows are
+// renumbered by every screen, so theirs restart at 0.
+using Key = std::tuple<int, int, int>;
+
+class FitTnlp : public Ipopt::TNLP {
+ public:
+  FitTnlp(FitProblem& problem, CollisionFamily* collision, const std::vector<const SpanConstraintGroup*>& groups,
+          std::vector<Constraint> constraints, std::vector<double>* x, std::vector<double>* z_lower,
+          std::vector<double>* z_upper, std::vector<double>* lambda)
+      : p_(problem),
+        collision_(collision),
+        groups_(groups),
+        cons_(std::move(constraints)),
+        x_(x),
+        z_lower_(z_lower),
+        z_upper_(z_upper),
+        lambda_(lambda) {
+    // Hessian pattern (lower triangle): the data blocks and the hand samples
+    auto add_block = [&](const std::vector<int>& vars) {
+      for (int a : vars)
+        for (int b : vars)
+          if (b <= a) hess_index_.emplace(std::make_pair(a, b), 0);
+    };
+    for (const DataBlock& b : p_.data) add_block(b.params.vars);
+    for (const auto& d : p_.hand_data) add_block(d->params.vars);
+    for (const SpanConstraintGroup& g : p_.span_groups) add_block(g.params.vars);
+    for (auto& [entry, index] : hess_index_) {
+      index = static_cast<int>(hess_entries_.size());
+      hess_entries_.push_back(entry);
+    }
+    for (const Constraint& c : cons_) {
+      if (c.kind == Constraint::kTorque && (torque_ids_.empty() || torque_ids_.back() != c.id))
+        torque_ids_.push_back(c.id);
+      nnz_jac_ += static_cast<int>(c.vars.size());
+    }
+  }
+
+  int iterations = 0;
+  double objective = 0.0;
+  int num_torque_samples() const { return static_cast<int>(torque_ids_.size()); }
+
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag, IndexStyleEnum& style) override {
+    n = p_.layout.num_vars;
+    m = static_cast<Index>(cons_.size());
+    nnz_jac_g = nnz_jac_;
+    nnz_h_lag = static_cast<Index>(hess_entries_.size());
+    style = C_STYLE;
+    return true;
+  }
+
+  bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l, Number* g_u) override {
+    for (Index v = 0; v < n; ++v) {
+      const bool bounded = std::isfinite(p_.lower[v]);
+      x_l[v] = bounded ? p_.AimLower(v) : -kInf;
+      x_u[v] = bounded ? p_.AimUpper(v) : kInf;
+    }
+    for (Index i = 0; i < m; ++i) {
+      g_l[i] = cons_[i].lo;
+      g_u[i] = cons_[i].hi;
+    }
+    return true;
+  }
+
+  bool get_starting_point(Index, bool init_x, Number* x, bool init_z, Number* z_L, Number* z_U, Index,
+                          bool init_lambda, Number* lambda) override {
+    if (init_x) std::copy(x_->begin(), x_->end(), x);
+    if (init_z) {
+      std::copy(z_lower_->begin(), z_lower_->end(), z_L);
+      std::copy(z_upper_->begin(), z_upper_->end(), z_U);
+    }
+    if (init_lambda) std::copy(lambda_->begin(), lambda_->end(), lambda);
+    return true;
+  }
+
+  bool eval_f(Index n, const Number* x, bool new_x, Number& obj_value) override {
+    Update(n, x, new_x);
+    obj_value = DataObjective(nullptr);
+    const double w = p_.in.options->hand.weight;
+    for (const auto& d : p_.hand_data) {
+      p_.HandEvaluate(*d, point_, false);
+      obj_value += w * (d->fk - d->target).squaredNorm();
+    }
+    return true;
+  }
+
+  bool eval_grad_f(Index n, const Number* x, bool new_x, Number* grad_f) override {
+    Update(n, x, new_x);
+    std::vector<double> g(n, 0.0);
+    DataObjective(&g);
+    const double w = p_.in.options->hand.weight;
+    for (const auto& d : p_.hand_data) {
+      p_.HandEvaluate(*d, point_, true);
+      const Eigen::VectorXd e = 2.0 * w * d->jac.transpose() * (d->fk - d->target);
+      for (size_t b = 0; b < d->params.vars.size(); ++b) g[d->params.vars[b]] += e[b];
+    }
+    std::copy(g.begin(), g.end(), grad_f);
+    return true;
+  }
+
+  bool eval_g(Index n, const Number* x, bool new_x, Index m, Number* g) override {
+    Update(n, x, new_x);
+    EnsureValues();
+    for (Index i = 0; i < m; ++i) g[i] = Value(cons_[i], nullptr);
+    return true;
+  }
+
+  bool eval_jac_g(Index n, const Number* x, bool new_x, Index m, Index, Index* iRow, Index* jCol,
+                  Number* values) override {
+    if (!values) {
+      Index k = 0;
+      for (Index i = 0; i < m; ++i)
+        for (int v : cons_[i].vars) {
+          iRow[k] = i;
+          jCol[k] = v;
+          ++k;
+        }
+      return true;
+    }
+    Update(n, x, new_x);
+    EnsureJacobians();
+    Index k = 0;
+    std::vector<double> row;
+    for (Index i = 0; i < m; ++i) {
+      Value(cons_[i], &row);
+      for (double r : row) values[k++] = r;
+    }
+    return true;
+  }
+
+  // Gauss-Newton: obj_factor x 2 J^T J of the objective's residuals (see SolveIpopt).
+  bool eval_h(Index n, const Number* x, bool new_x, Number obj_factor, Index m, const Number* lambda, bool,
+              Index nele_hess, Index* iRow, Index* jCol, Number* values) override {
+    if (!values) {
+      for (Index k = 0; k < nele_hess; ++k) {
+        iRow[k] = hess_entries_[k].first;
+        jCol[k] = hess_entries_[k].second;
+      }
+      return true;
+    }
+    Update(n, x, new_x);
+    std::fill(values, values + nele_hess, 0.0);
+    for (const DataBlock& b : p_.data) {
+      // residual r = rows[r] . p with p_c = x[vars[slot[c]]]: dr/dx sums the tied slots
+      const int nv = static_cast<int>(b.params.vars.size());
+      for (size_t r = 0; r < b.rows.size(); ++r) {
+        double jr[4] = {0, 0, 0, 0};
+        for (int c = 0; c < 4; ++c)
+          if (b.params.slot[0][c] >= 0) jr[b.params.slot[0][c]] += b.rows[r][c];
+        for (int a = 0; a < nv; ++a)
+          for (int c = 0; c < nv; ++c) {
+            const int va = b.params.vars[a], vc = b.params.vars[c];
+            if (vc <= va) values[hess_index_.at({va, vc})] += obj_factor * 2.0 * jr[a] * jr[c];
+          }
+      }
+    }
+    const double w = p_.in.options->hand.weight;
+    for (const auto& d : p_.hand_data) {
+      p_.HandEvaluate(*d, point_, true);
+      const Eigen::MatrixXd jtj = 2.0 * w * d->jac.transpose() * d->jac;
+      const int nv = static_cast<int>(d->params.vars.size());
+      for (int a = 0; a < nv; ++a)
+        for (int c = 0; c < nv; ++c) {
+          const int va = d->params.vars[a], vc = d->params.vars[c];
+          if (vc <= va) values[hess_index_.at({va, vc})] += obj_factor * jtj(a, c);
+        }
+    }
+    // the interior velocity constraints' exact curvature (quadratic in p)
+    for (Index i = 0; i < m; ++i) {
+      const Constraint& c = cons_[i];
+      if (c.kind != Constraint::kSpan || !p_.constraints[c.id].interior || lambda[i] == 0.0) continue;
+      const SpanParams& sp = groups_[c.id]->params;
+      std::array<std::array<double, 4>, 4> hc{};
+      InteriorVelocityC1(p_.constraints[c.id], PointsAt(sp, 0, point_), p_.knot_period_s, c.row == 0 ? 1.0 : -1.0,
+                         nullptr, &hc);
+      for (int a = 0; a < 4; ++a)
+        for (int e = 0; e < 4; ++e) {
+          if (sp.slot[0][a] < 0 || sp.slot[0][e] < 0) continue;
+          const int va = sp.vars[sp.slot[0][a]], ve = sp.vars[sp.slot[0][e]];
+          if (ve <= va) values[hess_index_.at({va, ve})] += lambda[i] * hc[a][e];
+        }
+    }
+    return true;
+  }
+
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number* z_L, const Number* z_U,
+                         Index m, const Number*, const Number* lambda, Number obj_value, const Ipopt::IpoptData*,
+                         Ipopt::IpoptCalculatedQuantities*) override {
+    objective = obj_value;
+    x_->assign(x, x + n);
+    z_lower_->assign(z_L, z_L + n);
+    z_upper_->assign(z_U, z_U + n);
+    lambda_->assign(lambda, lambda + m);
+  }
+
+  bool intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number, Number, Number, Number, Number, Number,
+                             Number, Number, Index, const Ipopt::IpoptData*,
+                             Ipopt::IpoptCalculatedQuantities*) override {
+    iterations = iter;
+    return true;
+  }
+
+ private:
+  void Update(Index n, const Number* x, bool new_x) {
+    if (!new_x && !point_.empty()) return;
+    point_.assign(x, x + n);
+    values_ready_ = jacobians_ready_ = false;
+  }
+
+  double DataObjective(std::vector<double>* grad) const {
+    double f = 0.0;
+    for (const DataBlock& b : p_.data) {
+      const std::array<double, 4> p = PointsAt(b.params, 0, point_);
+      for (size_t r = 0; r < b.rows.size(); ++r) {
+        const Eigen::Vector4d& l = b.rows[r];
+        const double e = l[0] * p[0] + l[1] * p[1] + l[2] * p[2] + l[3] * p[3] - b.rhs[r];
+        f += e * e;
+        if (!grad) continue;
+        for (int c = 0; c < 4; ++c)
+          if (b.params.slot[0][c] >= 0) (*grad)[b.params.vars[b.params.slot[0][c]]] += 2.0 * e * l[c];
+      }
+    }
+    return f;
+  }
+
+  // τ at the torque samples and the collision distances at point_
+  void EnsureValues() {
+    if (values_ready_) return;
+    ParallelFor(static_cast<int>(torque_ids_.size()), p_.num_threads(), [&](int t, int i) {
+      TorqueSampleData& d = *p_.torque_data[torque_ids_[i]];
+      Eigen::VectorXd q, qd, qdd;
+      p_.SampleState(point_, d.weight, &q, &qd, &qdd);
+      d.tau = p_.dynamics[t]->Compute(q, qd, qdd);
+    });
+    if (collision_) collision_->EvaluateRows(point_, false);
+    values_ready_ = true;
+  }
+
+  void EnsureJacobians() {
+    if (jacobians_ready_) return;
+    p_.LinearizeTorque(point_, torque_ids_, /*few_columns=*/true);
+    if (collision_) collision_->EvaluateRows(point_, true);
+    jacobians_ready_ = values_ready_ = true;
+  }
+
+  // Value of a constraint at point_, and its Jacobian row over c.vars when `jac`.
+  double Value(const Constraint& c, std::vector<double>* jac) const {
+    if (jac) jac->assign(c.vars.size(), 0.0);
+    switch (c.kind) {
+      case Constraint::kSpan: {
+        const SpanConstraint& sc = p_.constraints[c.id];
+        const SpanParams& sp = groups_[c.id]->params;
+        const std::array<double, 4> p = PointsAt(sp, 0, point_);
+        std::array<double, 4> dg{};
+        double g = 0.0;
+        if (sc.interior) {
+          g = InteriorVelocityC1(sc, p, p_.knot_period_s, c.row == 0 ? 1.0 : -1.0, &dg);
+        } else {
+          // a point constraint as the linear k . p / target in [-1, 1]
+          const std::array<double, 4> k = PointCoefficients(sc, p_.knot_period_s);
+          for (int i = 0; i < 4; ++i) dg[i] = k[i] / sc.target;
+          g = (k[0] * p[0] + k[1] * p[1] + k[2] * p[2] + k[3] * p[3]) / sc.target;
+        }
+        if (jac)
+          for (int i = 0; i < 4; ++i)
+            if (sp.slot[0][i] >= 0) (*jac)[sp.slot[0][i]] += dg[i];
+        return g;
+      }
+      case Constraint::kTorque: {
+        const TorqueSampleData& d = *p_.torque_data[c.id];
+        const TorqueRow& row = p_.torque_rows[c.row];
+        if (jac)
+          for (size_t b = 0; b < c.cols.size(); ++b) (*jac)[b] = d.jac(c.row, c.cols[b]) / row.target;
+        return d.tau[row.robot_index] / row.target;
+      }
+      case Constraint::kCollision: {
+        if (jac)
+          for (size_t b = 0; b < c.vars.size(); ++b)
+            (*jac)[b] = collision_->RowGradient(c.id, static_cast<int>(b)) / kCollisionScale;
+        return (collision_->RowDistance(c.id) - collision_->target_m()) / kCollisionScale;
+      }
+    }
+    return 0.0;
+  }
+
+  FitProblem& p_;
+  CollisionFamily* collision_;
+  const std::vector<const SpanConstraintGroup*>& groups_;
+  std::vector<Constraint> cons_;
+  std::vector<double>*x_, *z_lower_, *z_upper_, *lambda_;
+  std::vector<int> torque_ids_;  // torque samples with rows, ascending
+  int nnz_jac_ = 0;
+  std::vector<std::pair<int, int>> hess_entries_;
+  std::map<std::pair<int, int>, int> hess_index_;
+  std::vector<double> point_;
+  bool values_ready_ = false, jacobians_ready_ = false;
+};
+
+const char* StatusName(Ipopt::ApplicationReturnStatus s) {
+  switch (s) {
+    case Ipopt::Solve_Succeeded: return "Solve_Succeeded";
+    case Ipopt::Solved_To_Acceptable_Level: return "Solved_To_Acceptable_Level";
+    case Ipopt::Infeasible_Problem_Detected: return "Infeasible_Problem_Detected";
+    case Ipopt::Search_Direction_Becomes_Too_Small: return "Search_Direction_Becomes_Too_Small";
+    case Ipopt::Diverging_Iterates: return "Diverging_Iterates";
+    case Ipopt::Maximum_Iterations_Exceeded: return "Maximum_Iterations_Exceeded";
+    case Ipopt::Restoration_Failed: return "Restoration_Failed";
+    case Ipopt::Error_In_Step_Computation: return "Error_In_Step_Computation";
+    case Ipopt::Maximum_CpuTime_Exceeded: return "Maximum_CpuTime_Exceeded";
+    default: return "IPOPT error";
+  }
+}
+
+// The solve: passes of screen, IPOPT, check every sample.
+class IpoptFit {
+ public:
+  IpoptFit(const SolverInput& input, const ProblemLayout& layout) : in_(input), p_(input, layout) {
+    static const double kUnusedMu = 1.0;  // CollisionFamily's ALM penalty; the row interface does not read it
+    if (in_.enforce_limits) collision_ = p_.MakeCollision(&kUnusedMu);
+    group_.assign(p_.constraints.size(), nullptr);
+    for (const SpanConstraintGroup& g : p_.span_groups)
+      for (int id : g.ids) group_[id] = &g;
+    torque_in_.assign(p_.torque_data.size() * p_.torque_rows.size(), false);
+  }
+
+  std::vector<std::string>& infeasible() { return p_.infeasible; }
+
+  SolverOutput Run(std::vector<double> x) {
+    SolverOutput out;
+    const int n = p_.layout.num_vars;
+    for (int v = 0; v < n; ++v)
+      if (std::isfinite(p_.lower[v])) x[v] = std::clamp(x[v], p_.AimLower(v), p_.AimUpper(v));
+    // From a cold start the first pass leaves torque out when kinematic
+    // limits exist (as the ALM's first round): they decide most of it, and
+    // the start's torques come from velocities they remove.
+    bool torque_pass = in_.warm_start || p_.constraints.empty();
+    if (torque_pass) AddNearTorque(x);
+    if (collision_) {
+      collision_->MeasureAll(x);
+      collision_->Screen(x);
+    }
+    std::vector<double> z_lower(n, 0.0), z_upper(n, 0.0);
+    std::map<Key, double> multipliers;
+    bool warm = false, solved = false;
+    std::string message;
+    for (int pass = 1; pass <= kMaxPasses; ++pass) {
+      std::vector<Constraint> cons = Constraints(x);
+      std::vector<double> lambda(cons.size(), 0.0);
+      for (size_t i = 0; i < cons.size(); ++i)
+        if (auto it = multipliers.find(KeyOf(cons[i])); it != multipliers.end()) lambda[i] = it->second;
+      const auto clock = std::chrono::steady_clock::now();
+      Ipopt::SmartPtr<FitTnlp> nlp = new FitTnlp(p_, collision_.get(), group_, cons, &x, &z_lower, &z_upper, &lambda);
+      Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+      SetOptions(*app->Options(), warm);
+      // no ipopt.opt from the working directory (fixed options); a file for
+      // development experiments only through ODORI_IPOPT_OPTIONS
+      const char* file = std::getenv("ODORI_IPOPT_OPTIONS");
+      Ipopt::ApplicationReturnStatus status = app->Initialize(file ? file : "");
+      if (status == Ipopt::Solve_Succeeded) status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
+      out.outer_iterations = pass;
+      out.inner_iterations += nlp->iterations;
+      message = StatusName(status);
+      solved = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
+      if (trace_)
+        std::fprintf(stderr, "ipopt pass %d: %zu constraints (%d torque samples), %d iterations, %s, objective %.12g, %.2f s\n",
+                     pass, cons.size(), nlp->num_torque_samples(), nlp->iterations, message.c_str(), nlp->objective,
+                     std::chrono::duration<double>(std::chrono::steady_clock::now() - clock).count());
+      for (size_t i = 0; i < cons.size(); ++i) multipliers[KeyOf(cons[i])] = lambda[i];
+      warm = solved;
+      // check every sample; what broke its target outside the problem joins
+      int added = 0;
+      if (!p_.torque_rows.empty()) {
+        if (!torque_pass) {
+          torque_pass = true;
+          added += AddNearTorque(x) + 1;
+        } else {
+          added += AddBrokenTorque(x);
+        }
+      }
+      if (collision_) {
+        collision_->MeasureAll(x);
+        added += collision_->ForceViolated();
+        collision_->Screen(x);
+      }
+      if (added == 0) break;
+      if (pass == kMaxPasses) solved = false;
+    }
+    out.message = "ipopt: " + message + " after " + std::to_string(out.outer_iterations) + " passes";
+    Report(x, out.outer_iterations);
+    out.infeasible = p_.infeasible;
+    out.converged = solved && out.infeasible.empty();
+    out.x = std::move(x);
+    return out;
+  }
+
+ private:
+  static Key KeyOf(const Constraint& c) {
+    return {static_cast<int>(c.kind), c.kind == Constraint::kCollision ? -1 : c.id, c.row};
+  }
+
+  void SetOptions(Ipopt::OptionsList& o, bool warm) const {
+    o.SetIntegerValue("print_level", trace_log_ ? 5 : 0);
+    o.SetStringValue("sb", "yes");
+    o.SetStringValue("linear_solver", "mumps");
+    o.SetStringValue("hessian_approximation", "exact");  // the Gauss-Newton of eval_h
+    o.SetNumericValue("tol", kTolerance);
+    o.SetNumericValue("constr_viol_tol", kConstraintTolerance);
+    o.SetNumericValue("acceptable_constr_viol_tol", kConstraintTolerance);
+    o.SetIntegerValue("max_iter", kMaxIterations);
+    o.SetStringValue("mu_strategy", "adaptive");
+    if (std::getenv("ODORI_IPOPT_DERIVATIVE_TEST")) {  // development: IPOPT's finite-difference check
+      o.SetStringValue("derivative_test", "first-order");
+      o.SetNumericValue("derivative_test_tol", 1e-3);
+    }
+    if (warm) {
+      o.SetStringValue("warm_start_init_point", "yes");
+      o.SetNumericValue("warm_start_bound_push", 1e-9);
+      o.SetNumericValue("warm_start_bound_frac", 1e-9);
+      o.SetNumericValue("warm_start_slack_bound_push", 1e-9);
+      o.SetNumericValue("warm_start_slack_bound_frac", 1e-9);
+      o.SetNumericValue("warm_start_mult_bound_push", 1e-9);
+      o.SetNumericValue("mu_init", 1e-6);
+    }
+  }
+
+  // Torque rows at or above kTorqueScreenRatio x limit at x join the problem.
+  int AddNearTorque(const std::vector<double>& x) {
+    if (p_.torque_rows.empty()) return 0;
+    const Eigen::MatrixXd tau = p_.AllTorques(x);
+    const size_t nr = p_.torque_rows.size();
+    int added = 0;
+    for (size_t i = 0; i < p_.torque_data.size(); ++i)
+      for (size_t r = 0; r < nr; ++r) {
+        const TorqueRow& row = p_.torque_rows[r];
+        if (torque_in_[i * nr + r] ||
+            !FitProblem::TorqueNearLimit(tau(p_.torque_data[i]->grid_index, row.robot_index), row))
+          continue;
+        torque_in_[i * nr + r] = true;
+        ++added;
+      }
+    return added;
+  }
+
+  // Rows that broke their target outside the problem join it, with the rows
+  // now near their limit; returns how many broke.
+  int AddBrokenTorque(const std::vector<double>& x) {
+    const Eigen::MatrixXd tau = p_.AllTorques(x);
+    const size_t nr = p_.torque_rows.size();
+    int broken = 0;
+    for (size_t i = 0; i < p_.torque_data.size(); ++i)
+      for (size_t r = 0; r < nr; ++r) {
+        const TorqueRow& row = p_.torque_rows[r];
+        const double t = tau(p_.torque_data[i]->grid_index, row.robot_index);
+        if (torque_in_[i * nr + r]) continue;
+        if (std::abs(t) > row.target) ++broken;
+        if (FitProblem::TorqueNearLimit(t, row)) torque_in_[i * nr + r] = true;
+      }
+    return broken;
+  }
+
+  std::vector<Constraint> Constraints(const std::vector<double>& x) {
+    std::vector<Constraint> cons;
+    for (size_t id = 0; id < p_.constraints.size(); ++id) {
+      Constraint c;
+      c.kind = Constraint::kSpan;
+      c.id = static_cast<int>(id);
+      c.vars = group_[id]->params.vars;
+      if (p_.constraints[id].interior) {
+        c.hi = 0.0;  // one per sign of q̇ (InteriorVelocityC1)
+        cons.push_back(c);
+        c.row = 1;
+      } else {
+        c.lo = -1.0;
+        c.hi = 1.0;
+      }
+      cons.push_back(std::move(c));
+    }
+    // torque: linearized at x for each row's unknowns (an arm's torque does not see the other arm)
+    const size_t nr = p_.torque_rows.size();
+    std::vector<int> ids;
+    for (size_t i = 0; i < p_.torque_data.size(); ++i)
+      for (size_t r = 0; r < nr; ++r)
+        if (torque_in_[i * nr + r]) {
+          ids.push_back(static_cast<int>(i));
+          break;
+        }
+    if (!ids.empty()) p_.LinearizeTorque(x, ids, /*few_columns=*/true);
+    for (int i : ids) {
+      const TorqueSampleData& d = *p_.torque_data[i];
+      for (size_t r = 0; r < nr; ++r) {
+        if (!torque_in_[i * nr + r]) continue;
+        Constraint c;
+        c.kind = Constraint::kTorque;
+        c.id = i;
+        c.row = static_cast<int>(r);
+        for (int b = 0; b < d.jac.cols(); ++b)
+          if (d.jac(static_cast<int>(r), b) != 0.0) {
+            c.cols.push_back(b);
+            c.vars.push_back(d.params.vars[b]);
+          }
+        if (c.vars.empty()) continue;
+        c.lo = -1.0;
+        c.hi = 1.0;
+        cons.push_back(std::move(c));
+      }
+    }
+    if (collision_)
+      for (int k = 0; k < collision_->num_rows(); ++k) {
+        Constraint c;
+        c.kind = Constraint::kCollision;
+        c.id = k;
+        c.vars = collision_->cost_vars()[k];
+        c.lo = 0.0;
+        cons.push_back(std::move(c));
+      }
+    return cons;
+  }
+
+  // Every limit at x against the limit itself (not the target): what is
+  // left over goes to infeasible, one line per joint and kind.
+  void Report(const std::vector<double>& x, int passes) {
+    struct Worst {
+      double ratio = 0.0, peak = 0.0, limit = 0.0, time_s = 0.0;
+    };
+    std::map<std::pair<int, int>, Worst> worst;
+    const CubicSpline& s = p_.layout.start;
+    const std::string after = " after " + std::to_string(passes) + " IPOPT passes";
+    for (int v : p_.bound_vars) {
+      const double out = std::max(p_.lower[v] - x[v], x[v] - p_.upper[v]);
+      if (out <= kBoundTouch) continue;
+      Worst& w = worst[{p_.layout.var_joint[v], 0}];
+      const int i0 = p_.layout.var_points[v].front();
+      if (out > w.ratio)
+        w = {out, x[v], x[v] < p_.lower[v] ? p_.lower[v] : p_.upper[v],
+             s.t0_s() + std::clamp(i0 - 1, 0, s.num_spans()) * p_.knot_period_s};
+    }
+    for (size_t id = 0; id < p_.constraints.size(); ++id) {
+      const SpanConstraint& c = p_.constraints[id];
+      double u = 0.0;
+      const double peak = ConstraintPeak(c, PointsAt(group_[id]->params, 0, x), p_.knot_period_s, &u);
+      const double ratio = peak / c.limit;
+      if (ratio <= 1.0 + kRatioTolerance) continue;
+      Worst& w = worst[{c.joint, c.order}];
+      if (ratio > w.ratio) w = {ratio, peak, c.limit, s.t0_s() + (c.span + u) * p_.knot_period_s};
+    }
+    if (!p_.torque_rows.empty()) {
+      const Eigen::MatrixXd tau = p_.AllTorques(x);
+      for (size_t g = 0; g < p_.grid.size(); ++g) {
+        if (p_.torque_of_grid[g] < 0) continue;
+        for (const TorqueRow& row : p_.torque_rows) {
+          const double t = std::abs(tau(static_cast<int>(g), row.robot_index));
+          const double ratio = t / row.limit;
+          if (ratio <= 1.0 + kRatioTolerance) continue;
+          Worst& w = worst[{row.spline_joint, 3}];
+          if (ratio > w.ratio)
+            w = {ratio, t, row.limit, s.t0_s() + (p_.grid[g].span + p_.grid[g].u) * p_.knot_period_s};
+        }
+      }
+    }
+    static const char* kKinds[] = {"angle", "velocity", "acceleration", "torque"};
+    static const char* kUnits[] = {"rad", "rad/s", "rad/s^2", "N m"};
+    for (const auto& [key, w] : worst) {
+      const std::string& name = s.joint_names()[key.first];
+      if (key.second == 0) {
+        p_.infeasible.push_back("infeasible: " + name + " at t=" + FormatValue("%.3f", w.time_s) +
+                                " s: angle control point " + FormatValue("%.6g", w.peak) +
+                                " rad outside the buffered bound " + FormatValue("%.6g", w.limit) + " by " +
+                                FormatValue("%.3g", w.ratio) + " rad" + after);
+        continue;
+      }
+      p_.infeasible.push_back("infeasible: " + name + " at t=" + FormatValue("%.3f", w.time_s) + " s: " +
+                              kKinds[key.second] + " " + FormatValue("%.6g", w.peak) + " " + kUnits[key.second] +
+                              " exceeds the limit " + FormatValue("%.6g", w.limit) + " by " +
+                              FormatValue("%.3g", w.peak - w.limit) + " (" + FormatValue("%.9g", w.ratio) + "x)" +
+                              after);
+    }
+    if (collision_) {
+      collision_->MeasureAll(x);
+      double complementarity = 0.0;
+      std::map<int, CollisionFamily::Worst> below;
+      collision_->Measure(false, &complementarity, &below);
+      for (const auto& [pair, w] : below)
+        p_.infeasible.push_back("infeasible: self-collision " + collision_->PairName(pair) + " at t=" +
+                                FormatValue("%.3f", w.time_s) + " s: distance " + FormatValue("%.6g", w.distance_m) +
+                                " m below the margin " + FormatValue("%.6g", collision_->margin_m()) + " m" + after);
+    }
+  }
+
+  const SolverInput& in_;
+  FitProblem p_;
+  std::unique_ptr<CollisionFamily> collision_;
+  std::vector<const SpanConstraintGroup*> group_;  // span constraint id -> its group
+  std::vector<bool> torque_in_;                    // torque_data x torque_rows: in the problem
+  // development: one line per pass on stderr; "2": and IPOPT's log
+  bool trace_ = std::getenv("ODORI_IPOPT_TRACE") != nullptr;
+  bool trace_log_ = trace_ && std::string(std::getenv("ODORI_IPOPT_TRACE")) == "2";
+};
+
+}  // namespace
+
+// Hessian of the Lagrangian: Gauss-Newton for the objective, obj_factor x
+// 2 J^T J of its residuals, plus the exact curvature of the interior velocity
+// constraints (InteriorVelocityC1, a quadratic in p); the rest of the
+// constraint curvature is left out. The data term (5.1) is linear in the
+// unknowns, so for it this is the exact Hessian; the velocity and
+// acceleration point constraints are linear. Left out: τ(x) (its second
+// derivatives would be finite differences of finite differences, a dozen
+// inverse dynamics per sample and unknown), the collision distances and the
+// hand term's FK curvature. Measured on the 14 s salsa lead (velocity 0.8,
+// bench/solver_bench): without the interior constraints' curvature IPOPT
+// stalled (3000 iterations, dual infeasibility 1-300, not converged); with
+// it 66 iterations, 1.8 s; limited-memory (L-BFGS) reached the same
+// objective in 247 iterations, 16 s (with torque 1.0: 395 iterations, 26 s,
+// against 86 iterations, 2.8 s).
+SolverOutput SolveIpopt(const SolverInput& input, const ProblemLayout& layout, std::vector<double> x0) {
+  if (static_cast<int>(x0.size()) != layout.num_vars)
+    throw std::invalid_argument("fit: start has " + std::to_string(x0.size()) + " unknowns, layout " +
+                                std::to_string(layout.num_vars));
+  IpoptFit fit(input, layout);
+  if (layout.num_vars == 0) {
+    SolverOutput out;
+    out.converged = fit.infeasible().empty();
+    out.infeasible = fit.infeasible();
+    out.message = "no unknowns";
+    return out;
+  }
+  return fit.Run(std::move(x0));
 }
 
 }  // namespace odori::fit_internal

@@ -295,13 +295,21 @@ RefineResult Refine(const JointTrajectory& reference, const HandTargets* hands, 
     }
     Errors(reference, start.spline, joints, &record.rms_error_before_rad, &record.max_error_before_rad);
 
-    // local re-optimization of the kinematic limits (angle, velocity,
-    // acceleration), then the torque limit by blending: the refit with torque
-    // in the augmented Lagrangian did not converge at T/4 (salsa lead: 300 s,
-    // penalty at 1e10, still 30% over), because q̈, so τ, grows like 1/T^2.
-    // The thesis solver keeps its own torque projection (ch. 5.2).
+    // local re-optimization. The alm solver's refit with torque did not
+    // converge at T/4 (salsa lead: 300 s, penalty at 1e10, still 30% over),
+    // because q̈, so τ, grows like 1/T^2; ipopt's does (bench/solver_bench
+    // level2_window). With refine.torque_refit_ipopt an alm fit refines with
+    // ipopt and torque optimized; else alm refits the kinematic limits
+    // (angle, velocity, acceleration) alone and torque comes back by
+    // blending. The thesis solver keeps its own torque projection (ch. 5.2).
     FitOptions kinematic = options;
-    if (options.solver == SolverKind::kAlm) kinematic.limits.torque_scale.reset();
+    if (options.solver == SolverKind::kAlm && options.limits.torque_scale) {
+      if (refine.torque_refit_ipopt) {
+        kinematic.solver = SolverKind::kIpopt;
+      } else {
+        kinematic.limits.torque_scale.reset();
+      }
+    }
     FitResult refined = FitTrajectory(reference, hands, robot, dynamics, kinematic, &start);
     refined.certificate = CertifySpline(refined.spline, robot, dynamics, options.limits, reference.rate_hz);
     refined.infeasible = current.infeasible;  // what the level's start could not meet; no refit adds to it

@@ -17,6 +17,12 @@ struct RefineOptions {
   double error_threshold_rad = 0.035;  // refine.error_threshold_rad, thErr of (5.23)
   bool density = true;                 // refine.density: run the density detector
   int min_window_control_points = 6;   // refine.min_window_control_points (thesis 5.6)
+  // An alm fit with a torque limit refits its windows with ipopt, torque in
+  // the problem (true), or with alm without torque, blending torque back
+  // (false). Off by default: on the 14 s salsa lead (velocity 0.8, torque
+  // 1.0, bench/solver_bench) the ipopt refits reach RMS 0.1122 rad without
+  // any blend against 0.1141 rad, but take 141 s against 28 s.
+  bool torque_refit_ipopt = false;
 };
 
 struct RefineWindow {
@@ -53,16 +59,19 @@ struct RefineResult {
 };
 
 // Refines `base` (the level-0 fit of `reference`). Every limit of `options`
-// is enforced on every span the freed control points touch: angle, velocity
-// and acceleration in the re-fit, torque (and any kinematic peak the re-fit
-// left a hair over) by BlendPieces towards the re-fit.
+// is enforced on every span the freed control points touch: angle, velocity,
+// acceleration and (ipopt re-fits) torque in the re-fit; what a re-fit left
+// over (torque of an alm re-fit, a kinematic peak a hair over) by
+// BlendPieces towards the re-fit.
 //
 // Level L = 1 .. refine.levels: flag intervals (error detector on the current
 // spline, plus density intervals of level >= L from the raw reference at the
 // base knot period), subdivide the current spline exactly (T -> T/2), free the
 // control points whose support covers a flagged interval (RefineWindows), and
-// re-fit with FitTrajectory(..., &start), without the torque limit for the
-// alm solver. A re-fit that breaks a limit the previous spline met, or peaks
+// re-fit with FitTrajectory(..., &start); for the alm solver with a torque
+// limit the re-fit is solver ipopt with torque optimized (or, with
+// torque_refit_ipopt off, alm without the torque limit). A re-fit that
+// breaks a limit the previous spline met, or peaks
 // higher on one it did not, is blended back by BlendPieces. Stops early when
 // nothing is flagged. A level whose result still breaks one, keeps none of
 // the re-fit, or raises the RMS error is rejected (the subdivided spline, the

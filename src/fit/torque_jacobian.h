@@ -27,6 +27,16 @@ void TorqueAndPartials(InverseDynamics& dynamics, const Eigen::VectorXd& q, cons
                        const Eigen::VectorXd& qdd, const std::vector<int>& columns, Eigen::VectorXd* tau,
                        Eigen::MatrixXd* dtau_dq, Eigen::MatrixXd* dtau_dqd, Eigen::MatrixXd* mass);
 
+// As TorqueAndPartials, but the finite differences only over `columns`
+// (2 columns.size() + 1 inverse dynamics calls instead of about 2n: every
+// velocity column is a full call here, InverseDynamics::ComputeWithDerivatives
+// skips the position stage for them). Cheaper when few joints have unknowns
+// at a sample (refinement windows); results differ from TorqueAndPartials in
+// the finite-difference rounding only, so alm keeps TorqueAndPartials.
+void TorqueAndPartialsOfColumns(InverseDynamics& dynamics, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                const Eigen::VectorXd& qdd, const std::vector<int>& columns, Eigen::VectorXd* tau,
+                                Eigen::MatrixXd* dtau_dq, Eigen::MatrixXd* dtau_dqd, Eigen::MatrixXd* mass);
+
 // The chain rule for one sample: jacobian(i, 4 c + k) = dτ_{rows[i]} / dp_{span + k}
 // of robot joint columns[c], for the partials returned above.
 Eigen::MatrixXd ChainRuleJacobian(const Eigen::MatrixXd& dtau_dq, const Eigen::MatrixXd& dtau_dqd,

@@ -6,7 +6,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "fit/alm_solver.h"
 #include "fit/fit.h"
+#include "fit/ipopt_solver.h"
 #include "fit_test_util.h"
 #include "robot/mujoco_inverse_dynamics.h"
 #include "spline/basis.h"
@@ -281,14 +283,31 @@ TEST(AlmFitTest, ThesisVelocityModeOvershootsWhileExactDoesNot) {
 }
 
 TEST(AlmFitTest, EmptyBufferedRangeIsInfeasibleWithJointAndTime) {
+  // FitTrajectory refuses angle_buffer_rad > 0.5 (fit_options.h), and every
+  // HRP-2 joint spans more than 1 rad, so the solver is called directly
   MujocoInverseDynamics dyn(Hrp2());
   FitOptions options;
   options.limits.torque_scale.reset();
   options.limits.angle_buffer_rad = 1.3;  // RARM_JOINT3 spans 2.43 rad
-  const FitResult fit = FitTrajectory(FastElbow(1.0), nullptr, Hrp2(), dyn, options);
-  ASSERT_FALSE(fit.infeasible.empty());
-  EXPECT_THAT(fit.infeasible[0], HasSubstr("infeasible: RARM_JOINT3 at t=0.000 s: buffered range"));
-  EXPECT_FALSE(fit.certificate.all_met);
+  const JointTrajectory ref = FastElbow(1.0);
+  const int m = fit_internal::NumControlPoints(ref.duration_s(), 0.2);
+  const CubicSpline start(0.0, 0.2, ref.joint_names, Eigen::MatrixXd::Zero(m, 1));
+  const fit_internal::ProblemLayout layout = fit_internal::MakeLayout(
+      start, {true}, Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic>::Constant(m, 1, true));
+  fit_internal::SolverInput input;
+  input.reference = &ref;
+  input.robot = &Hrp2();
+  input.dynamics = &dyn;
+  input.options = &options;
+  for (SolverKind solver : {SolverKind::kAlm, SolverKind::kIpopt}) {
+    const fit_internal::SolverOutput out = solver == SolverKind::kAlm
+                                               ? fit_internal::SolveAlm(input, layout, layout.StartValues())
+                                               : fit_internal::SolveIpopt(input, layout, layout.StartValues());
+    ASSERT_FALSE(out.infeasible.empty()) << SolverName(solver);
+    EXPECT_THAT(out.infeasible[0], HasSubstr("infeasible: RARM_JOINT3 at t=0.000 s: buffered range"))
+        << SolverName(solver);
+    EXPECT_FALSE(out.converged) << SolverName(solver);
+  }
 }
 
 TEST(AlmFitTest, UnreachableWindowIsInfeasibleWithJointTimeAndExcess) {

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "fit_test_util.h"
+#include "motion/retarget.h"
 #include "robot/mujoco_inverse_dynamics.h"
 #include "spline/subdivide.h"
 
@@ -16,6 +17,7 @@ namespace odori {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 using ::testing::ThrowsMessage;
 
 constexpr double kRateHz = 200.0;
@@ -349,6 +351,37 @@ TEST_F(RefineTest, RejectsBadOptions) {
   bad.min_window_control_points = 0;
   EXPECT_THAT([&] { Refine(ref, nullptr, *robot_, *dynamics_, Options(), bad, base); },
               ThrowsMessage<std::invalid_argument>(HasSubstr("refine.min_window_control_points = 0 must be >= 1")));
+}
+
+// The first 3 s of the salsa lead at velocity 0.8 and torque 0.6 (so that
+// torque binds), no collision limit.
+TEST(RefineIpoptTest, IpoptRefitsOptimizeTorqueWithoutBlending) {
+  RetargetOptions retarget;
+  retarget.trim_start_s = 0.05;  // the CMU lead-in frames (mocap README)
+  JointTrajectory ref =
+      RetargetFile("../shared/mocap/cmu_60_12_salsa_lead.bvh", fit_test::Hrp2(), retarget).trajectory;
+  ref.angles = Eigen::MatrixXd(ref.angles.topRows(3 * static_cast<int>(ref.rate_hz) + 1));
+  MujocoInverseDynamics dyn(fit_test::Hrp2());
+  FitOptions options;
+  options.limits.velocity_scale = 0.8;
+  options.limits.torque_scale = 0.6;
+  options.limits.collision_margin_m.reset();
+  const FitResult base = FitTrajectory(ref, nullptr, fit_test::Hrp2(), dyn, options);
+  ASSERT_TRUE(base.certificate.all_met);
+  RefineOptions refine;
+  refine.levels = 1;
+  refine.torque_refit_ipopt = true;
+  const RefineResult refined = Refine(ref, nullptr, fit_test::Hrp2(), dyn, options, refine, base);
+  ASSERT_EQ(refined.levels.size(), 1u);
+  const RefineLevel& level = refined.levels.front();
+  EXPECT_TRUE(level.accepted) << level.note;
+  // the refit met torque itself: nothing was blended back
+  EXPECT_THAT(level.note, Not(HasSubstr("blended"))) << level.note;
+  EXPECT_LT(level.rms_error_after_rad, level.rms_error_before_rad);
+  EXPECT_TRUE(refined.fit.certificate.all_met) << ::testing::PrintToString(refined.fit.certificate.violations);
+  double torque = 0.0;
+  for (const JointCertificate& jc : refined.fit.certificate.joints) torque = std::max(torque, jc.torque.ratio);
+  EXPECT_GT(torque, 0.99);  // the torque limit binds
 }
 
 }  // namespace
