@@ -208,7 +208,8 @@ void FitProblem::BuildBounds() {
   std::vector<bool> reported(s.num_joints(), false);
   for (int j = 0; j < s.num_joints(); ++j) {
     const JointInfo& info = in.robot->joints()[robot_index[j]];
-    const double lo = info.range_lower + buf, hi = info.range_upper - buf;
+    const BufferedAngleRange buffered = BufferedRange(lim, info.range_lower, info.range_upper);
+    const double lo = buffered.lower, hi = buffered.upper;
     bool has_vars = false;
     for (int i = 0; i < s.num_control_points(); ++i) has_vars |= layout.var(i, j) >= 0;
     if (!has_vars) continue;
@@ -272,7 +273,7 @@ void FitProblem::BuildSpanConstraints() {
         constraints.push_back(c);
       };
       if (vel) {
-        const double v = *lim.velocity_scale * info.velocity_limit;
+        const double v = VelocityLimit(lim, info.velocity_limit);
         if (lim.velocity_mode == VelocityMode::kExact) {
           add(1, 0.0, false, v);  // knot k
           if (last_edge) add(1, 1.0, false, v);
