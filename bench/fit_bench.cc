@@ -21,22 +21,7 @@ namespace {
 
 using bench::Robot;
 
-// The clip retargeted at 200 Hz, looped (whole repeats, then cut) to `duration_s` when > 0.
-const JointTrajectory& Clip(const std::string& path, double duration_s) {
-  static std::map<std::pair<std::string, double>, JointTrajectory> cache;
-  auto key = std::make_pair(path, duration_s);
-  auto it = cache.find(key);
-  if (it != cache.end()) return it->second;
-  JointTrajectory ref = bench::RetargetedClip(path);
-  if (duration_s > 0.0) {
-    const int n = ref.num_samples();
-    const int want = static_cast<int>(duration_s * ref.rate_hz) + 1;
-    Eigen::MatrixXd looped(want, ref.num_joints());
-    for (int i = 0; i < want; ++i) looped.row(i) = ref.angles.row(i % n);
-    ref.angles = looped;
-  }
-  return cache.emplace(key, std::move(ref)).first->second;
-}
+const JointTrajectory& Clip(const std::string& path, double duration_s) { return bench::LoopedClip(path, duration_s); }
 
 FitOptions ArmLimits(SolverKind solver) {
   FitOptions options;

@@ -4,6 +4,9 @@
 
 #include <map>
 #include <string>
+#include <utility>
+
+#include <Eigen/Core>
 
 #include "motion/retarget.h"
 #include "robot/robot_model.h"
@@ -24,6 +27,23 @@ inline const JointTrajectory& RetargetedClip(const std::string& path, double tri
   RetargetOptions options;
   options.trim_start_s = trim_start_s;
   return cache.emplace(key, RetargetFile(path, Robot(), options).trajectory).first->second;
+}
+
+// The clip at `path` (RetargetedClip), looped (whole repeats, then cut) to
+// `duration_s` when > 0; cached per path and duration.
+inline const JointTrajectory& LoopedClip(const std::string& path, double duration_s) {
+  static std::map<std::pair<std::string, double>, JointTrajectory> cache;
+  const auto key = std::make_pair(path, duration_s);
+  if (auto it = cache.find(key); it != cache.end()) return it->second;
+  JointTrajectory ref = RetargetedClip(path);
+  if (duration_s > 0.0) {
+    const int n = ref.num_samples();
+    const int want = static_cast<int>(duration_s * ref.rate_hz) + 1;
+    Eigen::MatrixXd looped(want, ref.num_joints());
+    for (int i = 0; i < want; ++i) looped.row(i) = ref.angles.row(i % n);
+    ref.angles = looped;
+  }
+  return cache.emplace(key, std::move(ref)).first->second;
 }
 
 }  // namespace odori::bench

@@ -28,21 +28,7 @@ using bench::Robot;
 constexpr char kLead[] = "../shared/mocap/cmu_60_12_salsa_lead.bvh";
 constexpr char kFollow[] = "../shared/mocap/cmu_61_12_salsa_follow.bvh";
 
-// The clip at 200 Hz, looped (whole repeats, then cut) to `duration_s` when > 0.
-const JointTrajectory& Clip(const std::string& path, double duration_s) {
-  static std::map<std::pair<std::string, double>, JointTrajectory> cache;
-  const auto key = std::make_pair(path, duration_s);
-  if (auto it = cache.find(key); it != cache.end()) return it->second;
-  JointTrajectory ref = bench::RetargetedClip(path);
-  if (duration_s > 0.0) {
-    const int n = ref.num_samples();
-    const int want = static_cast<int>(duration_s * ref.rate_hz) + 1;
-    Eigen::MatrixXd looped(want, ref.num_joints());
-    for (int i = 0; i < want; ++i) looped.row(i) = ref.angles.row(i % n);
-    ref.angles = looped;
-  }
-  return cache.emplace(key, std::move(ref)).first->second;
-}
+const JointTrajectory& Clip(const std::string& path, double duration_s) { return bench::LoopedClip(path, duration_s); }
 
 enum class Limits { kVelocity, kVelocityTorque, kDefaults };
 
