@@ -643,12 +643,6 @@ ExperimentConfig ParseConfig(const std::string& yaml_text, const std::string& or
   if (!CheckName(config.name).empty())
     throw ConfigError(origin + ": name = " + config.name + " " + CheckName(config.name) +
                       " (the default is the file's stem; set name explicitly)");
-  // the fit's own precondition, the same rules each fit.* key was read with
-  try {
-    config.fit.Validate();
-  } catch (const FitOptionError& e) {
-    throw ConfigError(origin + ": " + e.what());
-  }
   return config;
 }
 

@@ -81,6 +81,8 @@ FitResult FitTrajectory(const JointTrajectory& reference, const HandTargets* han
   const std::vector<std::string> optimized_names = OptimizedJoints(reference, options);
   FitResult result;
   result.stats.solver = SolverName(options.solver);
+  // the solvers that enforce the limits (thesis projects afterwards, none is raw)
+  const bool enforced = options.solver == SolverKind::kAlm || options.solver == SolverKind::kIpopt;
 
   if (options.solver == SolverKind::kNone) {
     // the raw reference, sampled exactly (negative control)
@@ -117,7 +119,7 @@ FitResult FitTrajectory(const JointTrajectory& reference, const HandTargets* han
     input.robot = &robot;
     input.dynamics = &dynamics;
     input.options = &options;
-    input.enforce_limits = options.solver == SolverKind::kAlm || options.solver == SolverKind::kIpopt;
+    input.enforce_limits = enforced;
     input.warm_start = start != nullptr;
     fit_internal::SolverOutput out = options.solver == SolverKind::kIpopt
                                          ? fit_internal::SolveIpopt(input, layout, layout.StartValues())
@@ -144,7 +146,6 @@ FitResult FitTrajectory(const JointTrajectory& reference, const HandTargets* han
 
   // the certificate, recomputed from the final spline
   result.certificate = CertifySpline(result.spline, robot, dynamics, options.limits, reference.rate_hz);
-  const bool enforced = options.solver == SolverKind::kAlm || options.solver == SolverKind::kIpopt;
   if (enforced && !result.certificate.all_met && result.infeasible.empty()) {
     // the optimizer believed it was done: the certificate has the last word on
     // every limit the configured modes claim exactly (thesis velocity mode and

@@ -380,7 +380,7 @@ class IpoptFit {
     // limits exist (as the ALM's first round): they decide most of it, and
     // the start's torques come from velocities they remove.
     bool torque_pass = in_.warm_start || p_.constraints.empty();
-    if (torque_pass) AddNearTorque(x);
+    if (torque_pass) JoinNearTorque(x);
     if (collision_) {
       collision_->MeasureAll(x);
       collision_->Screen(x);
@@ -418,9 +418,9 @@ class IpoptFit {
       if (!p_.torque_rows.empty()) {
         if (!torque_pass) {
           torque_pass = true;
-          added += AddNearTorque(x) + 1;
+          added += JoinNearTorque(x).joined + 1;
         } else {
-          added += AddBrokenTorque(x);
+          added += JoinNearTorque(x).broken;
         }
       }
       if (collision_) {
@@ -469,39 +469,30 @@ class IpoptFit {
     }
   }
 
-  // Torque rows at or above kTorqueScreenRatio x limit at x join the problem.
-  int AddNearTorque(const std::vector<double>& x) {
-    if (p_.torque_rows.empty()) return 0;
-    const Eigen::MatrixXd tau = p_.AllTorques(x);
-    const size_t nr = p_.torque_rows.size();
-    int added = 0;
-    for (size_t i = 0; i < p_.torque_data.size(); ++i)
-      for (size_t r = 0; r < nr; ++r) {
-        const TorqueRow& row = p_.torque_rows[r];
-        if (torque_in_[i * nr + r] ||
-            !FitProblem::TorqueNearLimit(tau(p_.torque_data[i]->grid_index, row.robot_index), row))
-          continue;
-        torque_in_[i * nr + r] = true;
-        ++added;
-      }
-    return added;
-  }
-
-  // Rows that broke their target outside the problem join it, with the rows
-  // now near their limit; returns how many broke.
-  int AddBrokenTorque(const std::vector<double>& x) {
-    const Eigen::MatrixXd tau = p_.AllTorques(x);
-    const size_t nr = p_.torque_rows.size();
+  // Torque rows outside the problem at x: those at or above
+  // kTorqueScreenRatio x limit join it. Returns how many joined and how many
+  // of the outside rows broke their target.
+  struct TorqueJoin {
+    int joined = 0;
     int broken = 0;
+  };
+  TorqueJoin JoinNearTorque(const std::vector<double>& x) {
+    TorqueJoin join;
+    if (p_.torque_rows.empty()) return join;
+    const Eigen::MatrixXd tau = p_.AllTorques(x);
+    const size_t nr = p_.torque_rows.size();
     for (size_t i = 0; i < p_.torque_data.size(); ++i)
       for (size_t r = 0; r < nr; ++r) {
         const TorqueRow& row = p_.torque_rows[r];
         const double t = tau(p_.torque_data[i]->grid_index, row.robot_index);
         if (torque_in_[i * nr + r]) continue;
-        if (std::abs(t) > row.target) ++broken;
-        if (FitProblem::TorqueNearLimit(t, row)) torque_in_[i * nr + r] = true;
+        if (std::abs(t) > row.target) ++join.broken;
+        if (FitProblem::TorqueNearLimit(t, row)) {
+          torque_in_[i * nr + r] = true;
+          ++join.joined;
+        }
       }
-    return broken;
+    return join;
   }
 
   std::vector<Constraint> Constraints(const std::vector<double>& x) {
