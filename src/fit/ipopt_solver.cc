@@ -75,10 +75,40 @@ class FitTnlp : public Ipopt::TNLP {
       index = static_cast<int>(hess_entries_.size());
       hess_entries_.push_back(entry);
     }
+    // The data term (5.1) is linear in the unknowns: its Hessian 2 J^T J is
+    // constant, summed once here instead of at every eval_h.
+    data_hessian_.assign(hess_entries_.size(), 0.0);
+    for (const DataBlock& b : p_.data) {
+      const std::vector<int> index = LowerIndex(b.params.vars);
+      const int nv = static_cast<int>(b.params.vars.size());
+      for (size_t r = 0; r < b.rows.size(); ++r) {
+        // residual r = rows[r] . p with p_c = x[vars[slot[c]]]: dr/dx sums the tied slots
+        double jr[4] = {0, 0, 0, 0};
+        for (int c = 0; c < 4; ++c)
+          if (b.params.slot[0][c] >= 0) jr[b.params.slot[0][c]] += b.rows[r][c];
+        for (int a = 0; a < nv; ++a)
+          for (int c = 0; c < nv; ++c)
+            if (index[a * nv + c] >= 0) data_hessian_[index[a * nv + c]] += 2.0 * jr[a] * jr[c];
+      }
+    }
+    for (const auto& d : p_.hand_data) hand_index_.push_back(LowerIndex(d->params.vars));
     for (const Constraint& c : cons_) {
       if (c.kind == Constraint::kTorque && (torque_ids_.empty() || torque_ids_.back() != c.id))
         torque_ids_.push_back(c.id);
       nnz_jac_ += static_cast<int>(c.vars.size());
+    }
+    interior_index_.resize(cons_.size());
+    for (size_t i = 0; i < cons_.size(); ++i) {
+      const Constraint& c = cons_[i];
+      if (c.kind != Constraint::kSpan || !p_.constraints[c.id].interior) continue;
+      const SpanParams& sp = groups_[c.id]->params;
+      interior_index_[i].assign(16, -1);
+      for (int a = 0; a < 4; ++a)
+        for (int e = 0; e < 4; ++e) {
+          if (sp.slot[0][a] < 0 || sp.slot[0][e] < 0) continue;
+          const int va = sp.vars[sp.slot[0][a]], ve = sp.vars[sp.slot[0][e]];
+          if (ve <= va) interior_index_[i][4 * a + e] = hess_index_.at({va, ve});
+        }
     }
   }
 
@@ -185,46 +215,27 @@ class FitTnlp : public Ipopt::TNLP {
       return true;
     }
     Update(n, x, new_x);
-    std::fill(values, values + nele_hess, 0.0);
-    for (const DataBlock& b : p_.data) {
-      // residual r = rows[r] . p with p_c = x[vars[slot[c]]]: dr/dx sums the tied slots
-      const int nv = static_cast<int>(b.params.vars.size());
-      for (size_t r = 0; r < b.rows.size(); ++r) {
-        double jr[4] = {0, 0, 0, 0};
-        for (int c = 0; c < 4; ++c)
-          if (b.params.slot[0][c] >= 0) jr[b.params.slot[0][c]] += b.rows[r][c];
-        for (int a = 0; a < nv; ++a)
-          for (int c = 0; c < nv; ++c) {
-            const int va = b.params.vars[a], vc = b.params.vars[c];
-            if (vc <= va) values[hess_index_.at({va, vc})] += obj_factor * 2.0 * jr[a] * jr[c];
-          }
-      }
-    }
+    for (Index k = 0; k < nele_hess; ++k) values[k] = obj_factor * data_hessian_[k];
     const double w = p_.in.options->hand.weight;
-    for (const auto& d : p_.hand_data) {
-      p_.HandEvaluate(*d, point_, true);
-      const Eigen::MatrixXd jtj = 2.0 * w * d->jac.transpose() * d->jac;
-      const int nv = static_cast<int>(d->params.vars.size());
+    for (size_t h = 0; h < p_.hand_data.size(); ++h) {
+      HandSampleData& d = *p_.hand_data[h];
+      p_.HandEvaluate(d, point_, true);
+      const Eigen::MatrixXd jtj = 2.0 * w * d.jac.transpose() * d.jac;
+      const int nv = static_cast<int>(d.params.vars.size());
       for (int a = 0; a < nv; ++a)
-        for (int c = 0; c < nv; ++c) {
-          const int va = d->params.vars[a], vc = d->params.vars[c];
-          if (vc <= va) values[hess_index_.at({va, vc})] += obj_factor * jtj(a, c);
-        }
+        for (int c = 0; c < nv; ++c)
+          if (hand_index_[h][a * nv + c] >= 0) values[hand_index_[h][a * nv + c]] += obj_factor * jtj(a, c);
     }
     // the interior velocity constraints' exact curvature (quadratic in p)
     for (Index i = 0; i < m; ++i) {
       const Constraint& c = cons_[i];
-      if (c.kind != Constraint::kSpan || !p_.constraints[c.id].interior || lambda[i] == 0.0) continue;
-      const SpanParams& sp = groups_[c.id]->params;
+      if (interior_index_[i].empty() || lambda[i] == 0.0) continue;
       std::array<std::array<double, 4>, 4> hc{};
-      InteriorVelocityC1(p_.constraints[c.id], PointsAt(sp, 0, point_), p_.knot_period_s, c.row == 0 ? 1.0 : -1.0,
-                         nullptr, &hc);
+      InteriorVelocityC1(p_.constraints[c.id], PointsAt(groups_[c.id]->params, 0, point_), p_.knot_period_s,
+                         c.row == 0 ? 1.0 : -1.0, nullptr, &hc);
       for (int a = 0; a < 4; ++a)
-        for (int e = 0; e < 4; ++e) {
-          if (sp.slot[0][a] < 0 || sp.slot[0][e] < 0) continue;
-          const int va = sp.vars[sp.slot[0][a]], ve = sp.vars[sp.slot[0][e]];
-          if (ve <= va) values[hess_index_.at({va, ve})] += lambda[i] * hc[a][e];
-        }
+        for (int e = 0; e < 4; ++e)
+          if (interior_index_[i][4 * a + e] >= 0) values[interior_index_[i][4 * a + e]] += lambda[i] * hc[a][e];
     }
     return true;
   }
@@ -247,6 +258,17 @@ class FitTnlp : public Ipopt::TNLP {
   }
 
  private:
+  // Position in hess_entries_ of each lower-triangle pair (vars[a], vars[c]),
+  // row-major over a, c; -1 above the diagonal.
+  std::vector<int> LowerIndex(const std::vector<int>& vars) const {
+    const int nv = static_cast<int>(vars.size());
+    std::vector<int> index(nv * nv, -1);
+    for (int a = 0; a < nv; ++a)
+      for (int c = 0; c < nv; ++c)
+        if (vars[c] <= vars[a]) index[a * nv + c] = hess_index_.at({vars[a], vars[c]});
+    return index;
+  }
+
   void Update(Index n, const Number* x, bool new_x) {
     if (!new_x && !point_.empty()) return;
     point_.assign(x, x + n);
@@ -338,6 +360,9 @@ class FitTnlp : public Ipopt::TNLP {
   int nnz_jac_ = 0;
   std::vector<std::pair<int, int>> hess_entries_;
   std::map<std::pair<int, int>, int> hess_index_;
+  std::vector<double> data_hessian_;               // 2 J^T J of the data term, per hess_entries_
+  std::vector<std::vector<int>> hand_index_;       // LowerIndex of each hand sample's unknowns
+  std::vector<std::vector<int>> interior_index_;   // per constraint: 4 x 4 Hessian positions (interior only)
   std::vector<double> point_;
   bool values_ready_ = false, jacobians_ready_ = false;
 };
@@ -448,6 +473,10 @@ class IpoptFit {
     o.SetIntegerValue("print_level", trace_log_ ? 5 : 0);
     o.SetStringValue("sb", "yes");
     o.SetStringValue("linear_solver", "mumps");
+    // AMD ordering: the KKT systems are banded (B-spline supports), and on
+    // them MUMPS's automatic choice factorized slower (salsa lead, velocity
+    // 0.8: 1.73 -> 1.33 s, same 66 iterations; bench/solver_bench)
+    o.SetIntegerValue("mumps_pivot_order", 0);
     o.SetStringValue("hessian_approximation", "exact");  // the Gauss-Newton of eval_h
     o.SetNumericValue("tol", kTolerance);
     o.SetNumericValue("constr_viol_tol", kConstraintTolerance);
@@ -457,6 +486,14 @@ class IpoptFit {
     if (std::getenv("ODORI_IPOPT_DERIVATIVE_TEST")) {  // development: IPOPT's finite-difference check
       o.SetStringValue("derivative_test", "first-order");
       o.SetNumericValue("derivative_test_tol", 1e-3);
+    }
+    if (in_.warm_start && !warm) {
+      // a refinement refit starts at a spline that meets every limit, close
+      // to its optimum: pushed less far from its bounds, IPOPT stays near it
+      // (level-2 window of bench/solver_bench: 140 -> 96 iterations in the
+      // first pass; mu_init is not read under mu_strategy adaptive)
+      o.SetNumericValue("bound_push", 1e-8);
+      o.SetNumericValue("bound_frac", 1e-8);
     }
     if (warm) {
       o.SetStringValue("warm_start_init_point", "yes");
