@@ -2,7 +2,7 @@
 // DESIGN.md §4), private to fit/: thin wrappers over the statement of
 // fit/problem.h. The data term (5.1) and the hand term (5.2) as residuals,
 // every inequality g <= 0 as sqrt(mu) max(0, g + lambda/mu) with the ALM's
-// multipliers lambda and penalty mu (read through pointers: alm_solver.cc
+// multipliers lambda and penalty mu (read through pointers: fit/alm_multipliers.h
 // updates them between Ceres solves).
 #pragma once
 

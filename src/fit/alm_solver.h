@@ -20,6 +20,10 @@
 // torque out when kinematic limits exist; torque samples over their target
 // after any round join every later one. After each solve the gradient of the inner problem
 // is checked (first-order optimality) and reported when large.
+//
+// The parts: fit/alm_multipliers.h (multipliers, measurement, stop values),
+// fit/alm_torque_set.h (the screened torque samples), fit/alm_inner_solve.h
+// (one Ceres solve and its check); alm_solver.cc is the outer loop.
 #pragma once
 
 #include <string>

@@ -17,6 +17,7 @@
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 
+#include "fit/infeasible_report.h"
 #include "fit/problem.h"
 
 namespace odori::fit_internal {
@@ -593,16 +594,13 @@ class IpoptFit {
   // Every limit at x against the limit itself (not the target): what is
   // left over goes to infeasible, one line per joint and kind.
   void Report(const std::vector<double>& x, int passes) {
-    struct Worst {
-      double ratio = 0.0, peak = 0.0, limit = 0.0, time_s = 0.0;
-    };
-    std::map<std::pair<int, int>, Worst> worst;
+    LimitWorstMap worst;
     const CubicSpline& s = p_.layout.start;
     const std::string after = " after " + std::to_string(passes) + " IPOPT passes";
     for (int v : p_.bound_vars) {
       const double out = std::max(p_.lower[v] - x[v], x[v] - p_.upper[v]);
       if (out <= kBoundTouch) continue;
-      Worst& w = worst[{p_.layout.var_joint[v], 0}];
+      LimitWorst& w = worst[{p_.layout.var_joint[v], 0}];
       const int i0 = p_.layout.var_points[v].front();
       if (out > w.ratio)
         w = {out, x[v], x[v] < p_.lower[v] ? p_.lower[v] : p_.upper[v],
@@ -614,7 +612,7 @@ class IpoptFit {
       const double peak = ConstraintPeak(c, PointsAt(group_[id]->params, 0, x), p_.knot_period_s, &u);
       const double ratio = peak / c.limit;
       if (ratio <= 1.0 + kRatioTolerance) continue;
-      Worst& w = worst[{c.joint, c.order}];
+      LimitWorst& w = worst[{c.joint, c.order}];
       if (ratio > w.ratio) w = {ratio, peak, c.limit, s.t0_s() + (c.span + u) * p_.knot_period_s};
     }
     if (!p_.torque_rows.empty()) {
@@ -625,39 +623,19 @@ class IpoptFit {
           const double t = std::abs(tau(static_cast<int>(g), row.robot_index));
           const double ratio = t / row.limit;
           if (ratio <= 1.0 + kRatioTolerance) continue;
-          Worst& w = worst[{row.spline_joint, 3}];
+          LimitWorst& w = worst[{row.spline_joint, 3}];
           if (ratio > w.ratio)
             w = {ratio, t, row.limit, s.t0_s() + (p_.grid[g].span + p_.grid[g].u) * p_.knot_period_s};
         }
       }
     }
-    static const char* kKinds[] = {"angle", "velocity", "acceleration", "torque"};
-    static const char* kUnits[] = {"rad", "rad/s", "rad/s^2", "N m"};
-    for (const auto& [key, w] : worst) {
-      const std::string& name = s.joint_names()[key.first];
-      if (key.second == 0) {
-        p_.infeasible.push_back("infeasible: " + name + " at t=" + FormatValue("%.3f", w.time_s) +
-                                " s: angle control point " + FormatValue("%.6g", w.peak) +
-                                " rad outside the buffered bound " + FormatValue("%.6g", w.limit) + " by " +
-                                FormatValue("%.3g", w.ratio) + " rad" + after);
-        continue;
-      }
-      p_.infeasible.push_back("infeasible: " + name + " at t=" + FormatValue("%.3f", w.time_s) + " s: " +
-                              kKinds[key.second] + " " + FormatValue("%.6g", w.peak) + " " + kUnits[key.second] +
-                              " exceeds the limit " + FormatValue("%.6g", w.limit) + " by " +
-                              FormatValue("%.3g", w.peak - w.limit) + " (" + FormatValue("%.9g", w.ratio) + "x)" +
-                              after);
-    }
+    std::map<int, CollisionFamily::Worst> below;
     if (collision_) {
       collision_->MeasureAll(x);
       double complementarity = 0.0;
-      std::map<int, CollisionFamily::Worst> below;
       collision_->Measure(false, &complementarity, &below);
-      for (const auto& [pair, w] : below)
-        p_.infeasible.push_back("infeasible: self-collision " + collision_->PairName(pair) + " at t=" +
-                                FormatValue("%.3f", w.time_s) + " s: distance " + FormatValue("%.6g", w.distance_m) +
-                                " m below the margin " + FormatValue("%.6g", collision_->margin_m()) + " m" + after);
     }
+    AppendInfeasible(s, worst, collision_.get(), below, after, &p_.infeasible);
   }
 
   const SolverInput& in_;
