@@ -1,6 +1,7 @@
 // What both solvers (alm, ipopt) must do alike: the known optimum of small
 // problems (one joint's fit as a dense QP solved independently, dense_qp.h),
-// every limit met on seeded random problems, the same bytes on 1 or 2 threads.
+// every limit met on seeded random problems, the same bytes on 1 or 2 threads,
+// the hand term (5.2) pulling the wrist.
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -184,6 +185,46 @@ TEST_P(BothSolversTest, SameInputSameBytesWithOneOrTwoThreads) {
   ASSERT_EQ(a.spline.control_points().size(), b.spline.control_points().size());
   EXPECT_TRUE((a.spline.control_points().array() == b.spline.control_points().array()).all());
   EXPECT_TRUE((a.spline.control_points().array() == c.spline.control_points().array()).all());
+}
+
+// Thesis eq. (5.2): the hand term, w |FK(q) - Pos|^2 on its intervals.
+TEST_P(BothSolversTest, HandTermPullsTheWristTowardsItsTargetOnTheInterval) {
+  const RobotModel& robot = Hrp2();
+  MujocoInverseDynamics dyn(robot);
+  // the arm holds a pose; the human wrist is elsewhere during [0.5, 1.0] s
+  Eigen::VectorXd pose = Eigen::VectorXd::Zero(robot.num_joints());
+  pose[robot.JointIndex("RARM_JOINT0")] = -0.8;
+  pose[robot.JointIndex("RARM_JOINT3")] = -1.0;
+  Eigen::VectorXd other = pose;
+  other[robot.JointIndex("RARM_JOINT0")] = -1.1;
+  other[robot.JointIndex("RARM_JOINT3")] = -0.7;
+  const JointTrajectory ref = MakeReference(robot.JointNames(), 1.5, [&](int j, double) { return pose[j]; });
+  HandTargets hands;
+  hands.right.resize(ref.num_samples(), 3);
+  hands.left.resize(ref.num_samples(), 3);
+  const Eigen::Vector3d target = robot.HandPosition(Side::kRight, other);
+  for (int n = 0; n < ref.num_samples(); ++n) {
+    hands.right.row(n) = target.transpose();
+    hands.left.row(n) = robot.HandPosition(Side::kLeft, pose).transpose();
+  }
+  FitOptions options;
+  options.solver = GetParam();
+  options.limits.torque_scale.reset();
+  options.hand.weight = 5.0;  // thesis eq. (5.2)
+  const FitResult plain = FitTrajectory(ref, &hands, robot, dyn, options);  // no intervals: term off
+  options.hand.intervals_s = {{0.5, 1.0}};
+  const FitResult with_hand = FitTrajectory(ref, &hands, robot, dyn, options);
+  ASSERT_TRUE(with_hand.infeasible.empty()) << with_hand.infeasible.front();
+  EXPECT_TRUE(with_hand.certificate.all_met);
+  auto wrist_error = [&](const CubicSpline& s, double t) {
+    Eigen::VectorXd q(robot.num_joints());
+    for (int j = 0; j < robot.num_joints(); ++j) q[j] = s.Value(s.JointIndex(robot.joints()[j].name), t);
+    return (robot.HandPosition(Side::kRight, q) - target).norm();
+  };
+  const double before = wrist_error(plain.spline, 0.75), after = wrist_error(with_hand.spline, 0.75);
+  EXPECT_GT(before, 0.05);          // the poses differ by centimetres
+  EXPECT_LT(after, 0.7 * before);   // the hand term moves the wrist towards the target
+  EXPECT_GT(with_hand.stats.rms_error_rad, plain.stats.rms_error_rad);  // at some joint-angle cost
 }
 
 INSTANTIATE_TEST_SUITE_P(BothSolvers, BothSolversTest, ::testing::Values(SolverKind::kAlm, SolverKind::kIpopt),
