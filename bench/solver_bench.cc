@@ -113,15 +113,15 @@ void BM_RefineWindow(benchmark::State& state, SolverKind solver) {
 }
 
 // Refinement, two levels, after the alm fit: the refits of the alm fit by
-// ipopt with torque optimized (torque_refit_ipopt) or by alm without torque
+// ipopt with torque optimized (refit_solver ipopt) or by alm without torque
 // and torque blended back. Time: refinement alone (the extra over the fit).
-void BM_Refine(benchmark::State& state, const std::string& path, Limits limits, bool torque_refit_ipopt) {
+void BM_Refine(benchmark::State& state, const std::string& path, Limits limits, bool ipopt_refits) {
   const JointTrajectory& ref = Clip(path, 0.0);
   const FitOptions options = Options(limits, SolverKind::kAlm);
   MujocoInverseDynamics dynamics(Robot());
   const FitResult base = FitTrajectory(ref, nullptr, Robot(), dynamics, options);
   RefineOptions refine;
-  refine.torque_refit_ipopt = torque_refit_ipopt;
+  refine.refit_solver = ipopt_refits ? RefineOptions::RefitSolver::kIpopt : RefineOptions::RefitSolver::kAuto;
   RefineResult result;
   for (auto _ : state) {
     result = Refine(ref, nullptr, Robot(), dynamics, options, refine, base);

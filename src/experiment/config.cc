@@ -449,6 +449,11 @@ const std::vector<Field>& Fields() {
     v.push_back(IntField("refine.min_window_control_points",
                          [](auto& c) -> auto& { return c.refine.min_window_control_points; }, 4, 1000,
                          "fewest control points re-optimized per window (thesis ch. 5.6)"));
+    v.push_back(EnumField<RefineOptions::RefitSolver>(
+        "refine.refit_solver", [](auto& c) -> auto& { return c.refine.refit_solver; },
+        {{"auto", RefineOptions::RefitSolver::kAuto}, {"alm", RefineOptions::RefitSolver::kAlm}, {"ipopt", RefineOptions::RefitSolver::kIpopt}},
+        "who re-fits the windows of an alm or ipopt fit: auto = the fit's solver, alm = alm without torque, torque "
+        "blended back, ipopt = ipopt with torque optimized"));
     v.push_back(DoubleField("replay.physics_dt_s", [](auto& c) -> auto& { return c.replay.physics_dt_s; }, Positive(0.005),
                             "MuJoCo physics time step [s]"));
     v.push_back(EnumField<CommandInterpolation>(

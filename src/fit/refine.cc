@@ -298,17 +298,15 @@ RefineResult Refine(const JointTrajectory& reference, const HandTargets* hands, 
     // local re-optimization. The alm solver's refit with torque did not
     // converge at T/4 (salsa lead: 300 s, penalty at 1e10, still 30% over),
     // because q̈, so τ, grows like 1/T^2; ipopt's does (bench/solver_bench
-    // level2_window). With refine.torque_refit_ipopt an alm fit refines with
-    // ipopt and torque optimized; else alm refits the kinematic limits
-    // (angle, velocity, acceleration) alone and torque comes back by
-    // blending. The thesis solver keeps its own torque projection (ch. 5.2).
+    // level2_window). So an alm refit holds the kinematic limits (angle,
+    // velocity, acceleration) alone and torque comes back by blending; an
+    // ipopt refit optimizes torque (RefineOptions::refit_solver). The
+    // thesis solver keeps its own torque projection (ch. 5.2).
     FitOptions kinematic = options;
-    if (options.solver == SolverKind::kAlm && options.limits.torque_scale) {
-      if (refine.torque_refit_ipopt) {
-        kinematic.solver = SolverKind::kIpopt;
-      } else {
-        kinematic.limits.torque_scale.reset();
-      }
+    if (options.solver == SolverKind::kAlm || options.solver == SolverKind::kIpopt) {
+      if (refine.refit_solver == RefineOptions::RefitSolver::kAlm) kinematic.solver = SolverKind::kAlm;
+      if (refine.refit_solver == RefineOptions::RefitSolver::kIpopt) kinematic.solver = SolverKind::kIpopt;
+      if (kinematic.solver == SolverKind::kAlm) kinematic.limits.torque_scale.reset();
     }
     FitResult refined = FitTrajectory(reference, hands, robot, dynamics, kinematic, &start);
     refined.certificate = CertifySpline(refined.spline, robot, dynamics, options.limits, reference.rate_hz);

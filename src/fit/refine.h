@@ -17,12 +17,19 @@ struct RefineOptions {
   double error_threshold_rad = 0.035;  // refine.error_threshold_rad, thErr of (5.23)
   bool density = true;                 // refine.density: run the density detector
   int min_window_control_points = 6;   // refine.min_window_control_points (thesis 5.6)
-  // An alm fit with a torque limit refits its windows with ipopt, torque in
-  // the problem (true), or with alm without torque, blending torque back
-  // (false). Off by default: on the 14 s salsa lead (velocity 0.8, torque
-  // 1.0, bench/solver_bench) the ipopt refits reach RMS 0.1122 rad without
-  // any blend against 0.1141 rad, but take 141 s against 28 s.
-  bool torque_refit_ipopt = false;
+  // refine.refit_solver: who re-fits the windows of an alm or ipopt fit.
+  //  kAuto: the fit's own solver; an alm refit leaves torque out and blends
+  //    it back (its torque refits did not converge at T/4), an ipopt refit
+  //    optimizes torque.
+  //  kAlm: alm without torque, blended back, after either fit: after a
+  //    level-0 ipopt fit, the fast pair (salsa lead, torque 0.9, collision
+  //    off: ipopt's level-0 fit 2.3 s against alm's 7.6 s, its level-2 refit
+  //    with torque 576 s against alm + blend's 14 s).
+  //  kIpopt: ipopt with torque optimized, after either fit (slower, lower
+  //    RMS: 56 s against 19 s, 0.1122 against 0.1141 rad on the lead at
+  //    velocity 0.8, torque 1.0; bench/solver_bench BM_Refine).
+  enum class RefitSolver { kAuto, kAlm, kIpopt };
+  RefitSolver refit_solver = RefitSolver::kAuto;
 };
 
 struct RefineWindow {
@@ -68,9 +75,8 @@ struct RefineResult {
 // spline, plus density intervals of level >= L from the raw reference at the
 // base knot period), subdivide the current spline exactly (T -> T/2), free the
 // control points whose support covers a flagged interval (RefineWindows), and
-// re-fit with FitTrajectory(..., &start); for the alm solver with a torque
-// limit the re-fit is solver ipopt with torque optimized (or, with
-// torque_refit_ipopt off, alm without the torque limit). A re-fit that
+// re-fit with FitTrajectory(..., &start) by RefineOptions::refit_solver; an
+// alm re-fit leaves the torque limit out. A re-fit that
 // breaks a limit the previous spline met, or peaks
 // higher on one it did not, is blended back by BlendPieces. Stops early when
 // nothing is flagged. A level whose result still breaks one, keeps none of

@@ -216,6 +216,18 @@ TEST(ConfigTest, EnumsListTheirChoices) {
               HasSubstr("fit.limits.velocity.mode = half must be one of exact|thesis"));
   EXPECT_THAT(ErrorOf("expect: maybe"), HasSubstr("exp/test.yaml:1: expect = maybe must be pass or fail"));
   EXPECT_THAT(ErrorOf("replay: {interpolation: cubic}"), HasSubstr("must be one of linear|hold"));
+  EXPECT_THAT(ErrorOf("refine: {refit_solver: thesis}"),
+              HasSubstr("refine.refit_solver = thesis must be one of auto|alm|ipopt"));
+}
+
+TEST(ConfigTest, RefitSolverDefaultsToAutoAndRoundTrips) {
+  EXPECT_EQ(Parse("name: x").refine.refit_solver, RefineOptions::RefitSolver::kAuto);
+  const ExperimentConfig c = Parse("refine: {refit_solver: alm}");
+  EXPECT_EQ(c.refine.refit_solver, RefineOptions::RefitSolver::kAlm);
+  const std::string text = ResolvedConfigYaml(c);
+  EXPECT_THAT(text, HasSubstr("refit_solver: alm"));
+  EXPECT_EQ(ParseConfig(text, "config.resolved.yaml", "/nonexistent-dir").refine.refit_solver,
+            RefineOptions::RefitSolver::kAlm);
 }
 
 TEST(ConfigTest, UnknownKeysNameTheKeyPathAndTheKnownKeys) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <random>
 #include <stdexcept>
+#include <utility>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -353,24 +354,35 @@ TEST_F(RefineTest, RejectsBadOptions) {
               ThrowsMessage<std::invalid_argument>(HasSubstr("refine.min_window_control_points = 0 must be >= 1")));
 }
 
-// The first 3 s of the salsa lead at velocity 0.8 and torque 0.6 (so that
-// torque binds), no collision limit.
-TEST(RefineIpoptTest, IpoptRefitsOptimizeTorqueWithoutBlending) {
+// The first 3 s of the salsa lead (the CMU lead-in frames trimmed, mocap README).
+JointTrajectory SalsaLeadStart() {
   RetargetOptions retarget;
-  retarget.trim_start_s = 0.05;  // the CMU lead-in frames (mocap README)
+  retarget.trim_start_s = 0.05;
   JointTrajectory ref =
       RetargetFile("../shared/mocap/cmu_60_12_salsa_lead.bvh", fit_test::Hrp2(), retarget).trajectory;
   ref.angles = Eigen::MatrixXd(ref.angles.topRows(3 * static_cast<int>(ref.rate_hz) + 1));
-  MujocoInverseDynamics dyn(fit_test::Hrp2());
+  return ref;
+}
+
+// Velocity 0.8 and torque 0.6 (so that torque binds), no collision limit.
+FitOptions TorqueBinds(SolverKind solver) {
   FitOptions options;
+  options.solver = solver;
   options.limits.velocity_scale = 0.8;
   options.limits.torque_scale = 0.6;
   options.limits.collision_margin_m.reset();
+  return options;
+}
+
+TEST(RefineIpoptTest, IpoptRefitsOptimizeTorqueWithoutBlending) {
+  const JointTrajectory ref = SalsaLeadStart();
+  MujocoInverseDynamics dyn(fit_test::Hrp2());
+  const FitOptions options = TorqueBinds(SolverKind::kAlm);
   const FitResult base = FitTrajectory(ref, nullptr, fit_test::Hrp2(), dyn, options);
   ASSERT_TRUE(base.certificate.all_met);
   RefineOptions refine;
   refine.levels = 1;
-  refine.torque_refit_ipopt = true;
+  refine.refit_solver = RefineOptions::RefitSolver::kIpopt;
   const RefineResult refined = Refine(ref, nullptr, fit_test::Hrp2(), dyn, options, refine, base);
   ASSERT_EQ(refined.levels.size(), 1u);
   const RefineLevel& level = refined.levels.front();
@@ -382,6 +394,31 @@ TEST(RefineIpoptTest, IpoptRefitsOptimizeTorqueWithoutBlending) {
   double torque = 0.0;
   for (const JointCertificate& jc : refined.fit.certificate.joints) torque = std::max(torque, jc.torque.ratio);
   EXPECT_GT(torque, 0.99);  // the torque limit binds
+}
+
+// refine.refit_solver after a level-0 ipopt fit: auto refits with ipopt,
+// alm refits with alm (torque left out, blended back), each certified.
+TEST(RefineIpoptTest, RefitSolverPicksWhoRefitsAnIpoptFit) {
+  const JointTrajectory ref = SalsaLeadStart();
+  MujocoInverseDynamics dyn(fit_test::Hrp2());
+  const FitOptions options = TorqueBinds(SolverKind::kIpopt);
+  const FitResult base = FitTrajectory(ref, nullptr, fit_test::Hrp2(), dyn, options);
+  ASSERT_TRUE(base.certificate.all_met);
+  ASSERT_EQ(base.stats.solver, "ipopt");
+  for (const auto& [refit, solver] : {std::make_pair(RefineOptions::RefitSolver::kAuto, "ipopt"),
+                                      std::make_pair(RefineOptions::RefitSolver::kAlm, "alm")}) {
+    RefineOptions refine;
+    refine.levels = 1;
+    refine.refit_solver = refit;
+    const RefineResult refined = Refine(ref, nullptr, fit_test::Hrp2(), dyn, options, refine, base);
+    ASSERT_EQ(refined.levels.size(), 1u);
+    const RefineLevel& level = refined.levels.front();
+    ASSERT_TRUE(level.accepted) << solver << ": " << level.note;
+    EXPECT_EQ(refined.fit.stats.solver, solver);  // the kept level is the refit's
+    EXPECT_LT(level.rms_error_after_rad, level.rms_error_before_rad) << solver;
+    EXPECT_TRUE(refined.fit.certificate.all_met) << solver << ": "
+                                                 << ::testing::PrintToString(refined.fit.certificate.violations);
+  }
 }
 
 }  // namespace
