@@ -174,18 +174,7 @@ class AlmProblem {
 }  // namespace
 
 SolverOutput SolveAlm(const SolverInput& input, const ProblemLayout& layout, std::vector<double> x0) {
-  if (static_cast<int>(x0.size()) != layout.num_vars)
-    throw std::invalid_argument("fit: start has " + std::to_string(x0.size()) + " unknowns, layout " +
-                                std::to_string(layout.num_vars));
-  AlmProblem problem(input, layout);
-  if (layout.num_vars == 0) {
-    SolverOutput out;
-    out.converged = problem.infeasible().empty();
-    out.infeasible = problem.infeasible();
-    out.message = "no unknowns";
-    return out;
-  }
-  return problem.Run(std::move(x0));
+  return SolveFromStart<AlmProblem>(input, layout, std::move(x0));
 }
 
 }  // namespace odori::fit_internal

@@ -665,18 +665,7 @@ class IpoptFit {
 // objective in 247 iterations, 16 s (with torque 1.0: 395 iterations, 26 s,
 // against 86 iterations, 2.8 s).
 SolverOutput SolveIpopt(const SolverInput& input, const ProblemLayout& layout, std::vector<double> x0) {
-  if (static_cast<int>(x0.size()) != layout.num_vars)
-    throw std::invalid_argument("fit: start has " + std::to_string(x0.size()) + " unknowns, layout " +
-                                std::to_string(layout.num_vars));
-  IpoptFit fit(input, layout);
-  if (layout.num_vars == 0) {
-    SolverOutput out;
-    out.converged = fit.infeasible().empty();
-    out.infeasible = fit.infeasible();
-    out.message = "no unknowns";
-    return out;
-  }
-  return fit.Run(std::move(x0));
+  return SolveFromStart<IpoptFit>(input, layout, std::move(x0));
 }
 
 }  // namespace odori::fit_internal

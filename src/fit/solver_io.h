@@ -2,10 +2,13 @@
 // baseline runs alm's angle-only fit first), private to fit/.
 #pragma once
 
+#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "fit/fit_options.h"
+#include "fit/problem_layout.h"
 #include "motion/joint_trajectory.h"
 #include "robot/inverse_dynamics.h"
 #include "robot/robot_model.h"
@@ -33,5 +36,24 @@ struct SolverOutput {
   std::string message;
   std::vector<std::string> infeasible;  // "infeasible: <joint> at t=<t> s: ..."
 };
+
+// The entry every solver shares: the start must match the layout; with no
+// unknowns there is nothing to solve, and what building the problem found
+// infeasible is the result. Solver(input, layout) has infeasible() and Run(x0).
+template <typename Solver>
+SolverOutput SolveFromStart(const SolverInput& input, const ProblemLayout& layout, std::vector<double> x0) {
+  if (static_cast<int>(x0.size()) != layout.num_vars)
+    throw std::invalid_argument("fit: start has " + std::to_string(x0.size()) + " unknowns, layout " +
+                                std::to_string(layout.num_vars));
+  Solver solver(input, layout);
+  if (layout.num_vars == 0) {
+    SolverOutput out;
+    out.converged = solver.infeasible().empty();
+    out.infeasible = solver.infeasible();
+    out.message = "no unknowns";
+    return out;
+  }
+  return solver.Run(std::move(x0));
+}
 
 }  // namespace odori::fit_internal
