@@ -14,10 +14,15 @@
 #include <vector>
 
 #include <IpIpoptApplication.hpp>
+#include <IpIpoptCalculatedQuantities.hpp>
+#include <IpIpoptData.hpp>
+#include <IpOrigIpoptNLP.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
+#include <IpTNLPAdapter.hpp>
 
 #include "fit/infeasible_report.h"
+#include "fit/ipopt_stall.h"
 #include "fit/problem.h"
 
 namespace odori::fit_internal {
@@ -115,6 +120,7 @@ class FitTnlp : public Ipopt::TNLP {
 
   int iterations = 0;
   double objective = 0.0;
+  bool stalled = false;  // stopped at the best feasible iterate (StallWatch)
   int num_torque_samples() const { return static_cast<int>(torque_ids_.size()); }
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag, IndexStyleEnum& style) override {
@@ -244,18 +250,39 @@ class FitTnlp : public Ipopt::TNLP {
   void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number* z_L, const Number* z_U,
                          Index m, const Number*, const Number* lambda, Number obj_value, const Ipopt::IpoptData*,
                          Ipopt::IpoptCalculatedQuantities*) override {
-    objective = obj_value;
-    x_->assign(x, x + n);
+    objective = stalled ? stall_.best_objective() : obj_value;
+    if (stalled) {
+      *x_ = best_x_;  // the multipliers stay those of the last iterate: a warm start only
+    } else {
+      x_->assign(x, x + n);
+    }
     z_lower_->assign(z_L, z_L + n);
     z_upper_->assign(z_U, z_U + n);
     lambda_->assign(lambda, lambda + m);
   }
 
-  bool intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number, Number, Number, Number, Number, Number,
-                             Number, Number, Index, const Ipopt::IpoptData*,
-                             Ipopt::IpoptCalculatedQuantities*) override {
+  // Counts iterations and stops a stalled pass (StallWatch): returning false
+  // ends IPOPT with User_Requested_Stop, and finalize_solution hands back the
+  // best feasible iterate.
+  bool intermediate_callback(Ipopt::AlgorithmMode mode, Index iter, Number, Number, Number, Number, Number, Number,
+                             Number, Number, Index, const Ipopt::IpoptData* data,
+                             Ipopt::IpoptCalculatedQuantities* cq) override {
     iterations = iter;
-    return true;
+    if (mode != Ipopt::RegularMode || !data || !cq) return true;
+    const bool feasible = cq->unscaled_curr_nlp_constraint_violation(Ipopt::NORM_MAX) <= kConstraintTolerance;
+    switch (stall_.Observe(feasible, cq->unscaled_curr_f())) {
+      case StallWatch::Step::kBest: {
+        // the iterate in the TNLP's variables (IPOPT's own vector leaves fixed ones out)
+        auto* orig = dynamic_cast<Ipopt::OrigIpoptNLP*>(Ipopt::GetRawPtr(cq->GetIpoptNLP()));
+        auto* adapter = orig ? dynamic_cast<Ipopt::TNLPAdapter*>(Ipopt::GetRawPtr(orig->nlp())) : nullptr;
+        if (!adapter) return true;  // no iterate to keep: the pass runs on, never stopped
+        best_x_.resize(x_->size());
+        adapter->ResortX(*data->curr()->x(), best_x_.data());
+        return true;
+      }
+      case StallWatch::Step::kStalled: stalled = !best_x_.empty(); return !stalled;
+      default: return true;
+    }
   }
 
  private:
@@ -361,6 +388,8 @@ class FitTnlp : public Ipopt::TNLP {
   int nnz_jac_ = 0;
   std::vector<std::pair<int, int>> hess_entries_;
   std::map<std::pair<int, int>, int> hess_index_;
+  StallWatch stall_;
+  std::vector<double> best_x_;  // the pass's best feasible iterate (StallWatch)
   std::vector<double> data_hessian_;               // 2 J^T J of the data term, per hess_entries_
   std::vector<std::vector<int>> hand_index_;       // LowerIndex of each hand sample's unknowns
   std::vector<std::vector<int>> interior_index_;   // per constraint: 4 x 4 Hessian positions (interior only)
@@ -431,8 +460,9 @@ class IpoptFit {
       if (status == Ipopt::Solve_Succeeded) status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
       out.outer_iterations = pass;
       out.inner_iterations += nlp->iterations;
-      message = StatusName(status);
-      solved = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
+      const bool stalled = status == Ipopt::User_Requested_Stop && nlp->stalled;
+      message = stalled ? "Stalled_At_Best_Feasible" : StatusName(status);
+      solved = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level || stalled;
       if (trace_)
         std::fprintf(stderr, "ipopt pass %d: %zu constraints (%d torque samples), %d iterations, %s, objective %.12g, %.2f s\n",
                      pass, cons.size(), nlp->num_torque_samples(), nlp->iterations, message.c_str(), nlp->objective,

@@ -1,0 +1,61 @@
+// When an IPOPT pass has stopped making progress: its best feasible
+// objective is below the start's, and kStallIterates feasible iterates in a
+// row have not improved on it by kStallRelativeGain x max(1, |f|). Without the torque rows' curvature in the
+// Hessian, IPOPT can cycle at a fixed mu: a full step off the torque limits,
+// then restoring steps back. On the level-2 refit of the salsa lead at every
+// default limit (collision off) the best feasible objective came at
+// iteration 164, a period of 80 iterations began at 199 and ran to the
+// 3000-iteration cap, 576 s; feasible iterates that moved on, not cycling,
+// came in runs of 14. Below the start only: a pass that has not yet gained
+// on its start may climb, feasible, for longer (a level-1 refit with the
+// collision limit climbed 25 iterates from 654 to 711 before it fell), and a
+// cold start (objective 0 at the reference) never stops here.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+namespace odori::fit_internal {
+
+class StallWatch {
+ public:
+  static constexpr int kStallIterates = 25;
+  static constexpr double kStallRelativeGain = 1e-9;
+
+  enum class Step {
+    kInfeasible,  // not counted
+    kBest,        // a new best feasible iterate: keep it
+    kStale,       // feasible, not better
+    kStalled,     // the kStallIterates-th stale one in a row: stop at the best
+  };
+
+  // One iterate, the first the start: whether it meets the constraints, and
+  // its objective.
+  Step Observe(bool feasible, double objective) {
+    if (!has_start_) {
+      has_start_ = true;
+      start_ = objective;
+    }
+    if (!feasible) return Step::kInfeasible;
+    if (has_best_ && objective >= best_ - Gain(best_)) {
+      ++stale_;
+      return stale_ >= kStallIterates && best_ < start_ - Gain(start_) ? Step::kStalled : Step::kStale;
+    }
+    has_best_ = true;
+    best_ = objective;
+    stale_ = 0;
+    return Step::kBest;
+  }
+
+  double best_objective() const { return best_; }
+
+ private:
+  static double Gain(double f) { return kStallRelativeGain * std::max(1.0, std::abs(f)); }
+
+  bool has_start_ = false, has_best_ = false;
+  double start_ = 0.0;
+  double best_ = 0.0;
+  int stale_ = 0;  // feasible iterates since the best
+};
+
+}  // namespace odori::fit_internal
