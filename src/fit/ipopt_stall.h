@@ -1,15 +1,15 @@
 // When an IPOPT pass has stopped making progress: its best feasible
 // objective is below the start's, and kStallIterates feasible iterates in a
-// row have not improved on it by kStallRelativeGain x max(1, |f|). Without the torque rows' curvature in the
-// Hessian, IPOPT can cycle at a fixed mu: a full step off the torque limits,
-// then restoring steps back. On the level-2 refit of the salsa lead at every
-// default limit (collision off) the best feasible objective came at
-// iteration 164, a period of 80 iterations began at 199 and ran to the
-// 3000-iteration cap, 576 s; feasible iterates that moved on, not cycling,
-// came in runs of 14. Below the start only: a pass that has not yet gained
-// on its start may climb, feasible, for longer (a level-1 refit with the
-// collision limit climbed 25 iterates from 654 to 711 before it fell), and a
-// cold start (objective 0 at the reference) never stops here.
+// row have not improved on it by kStallRelativeGain x max(1, |f|).
+// Without the torque rows' curvature in the Hessian, IPOPT can cycle at a
+// fixed mu: a full step off the torque limits, then restoring steps back. On
+// the level-2 refit of the salsa lead at every default limit (collision off)
+// the best feasible objective came at iteration 164, a period of 80
+// iterations began at 199 and ran to the 3000-iteration cap, 576 s; feasible
+// iterates that moved on, not cycling, came in runs of 14. Below the start
+// only: without that condition the rule stopped a level-1 refit with the
+// collision limit, climbing feasibly, at objective 711 against a start at
+// 655; and a cold start (objective 0 at the reference) never stops here.
 #pragma once
 
 #include <algorithm>
