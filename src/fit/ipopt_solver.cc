@@ -250,10 +250,11 @@ class FitTnlp : public Ipopt::TNLP {
   void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number* z_L, const Number* z_U,
                          Index m, const Number*, const Number* lambda, Number obj_value, const Ipopt::IpoptData*,
                          Ipopt::IpoptCalculatedQuantities*) override {
-    objective = stalled ? stall_.best_objective() : obj_value;
     if (stalled) {
+      objective = stall_.best_objective();
       *x_ = best_x_;  // the multipliers stay those of the last iterate: a warm start only
     } else {
+      objective = obj_value;
       x_->assign(x, x + n);
     }
     z_lower_->assign(z_L, z_L + n);

@@ -1,15 +1,17 @@
 // When an IPOPT pass has stopped making progress: its best feasible
 // objective is below the start's, and kStallIterates feasible iterates in a
 // row have not improved on it by kStallRelativeGain x max(1, |f|).
-// Without the torque rows' curvature in the Hessian, IPOPT can cycle at a
-// fixed mu: a full step off the torque limits, then restoring steps back. On
-// the level-2 refit of the salsa lead at every default limit (collision off)
-// the best feasible objective came at iteration 164, a period of 80
-// iterations began at 199 and ran to the 3000-iteration cap, 576 s; feasible
-// iterates that moved on, not cycling, came in runs of 14. Below the start
-// only: without that condition the rule stopped a level-1 refit with the
-// collision limit, climbing feasibly, at objective 711 against a start at
-// 655; and a cold start (objective 0 at the reference) never stops here.
+// IPOPT can cycle at a fixed mu: a full step off the torque limits, then
+// restoring steps back (likely because the Hessian leaves out the torque
+// rows' curvature). On the level-2 refit of the salsa lead at every default
+// limit (collision off) the best feasible objective came at iteration 164,
+// a period of 80 iterations began at 199 and ran to the 3000-iteration cap,
+// 576 s; in that trace feasible iterates that moved on, not cycling, came in
+// runs of 14. Below the start only: without that condition the rule stopped
+// a level-1 refit with the collision limit at objective 711, above the 655
+// of the level-0 spline it started from. A cold start begins at the
+// reference clamped into the angle bounds (556.8 on the salsa lead), and
+// its passes traced there ended above that, so they did not stop here.
 #pragma once
 
 #include <algorithm>

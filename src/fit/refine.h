@@ -23,8 +23,8 @@ struct RefineOptions {
   //    optimizes torque.
   //  kAlm: alm without torque, blended back, after either fit: after a
   //    level-0 ipopt fit, the fast pair (salsa lead, torque 0.9, collision
-  //    off: ipopt's level-0 fit 2.3 s against alm's 7.6 s, its level-2 refit
-  //    with torque 576 s against alm + blend's 14 s).
+  //    off: ipopt's level-0 fit 2.1 s against alm's 7.6 s, its level-2 refit
+  //    with torque 97-108 s against alm + blend's 14 s).
   //  kIpopt: ipopt with torque optimized, after either fit (slower, lower
   //    RMS: 56 s against 19 s, 0.1122 against 0.1141 rad on the lead at
   //    velocity 0.8, torque 1.0; bench/solver_bench BM_Refine).

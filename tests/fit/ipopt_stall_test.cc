@@ -82,7 +82,8 @@ TEST(StallWatchTest, NoStallBeforeTheBestGainsOnTheStart) {
   EXPECT_EQ(warm.Observe(true, 654.0), Step::kBest);
   for (int i = 1; i < StallWatch::kStallIterates; ++i) EXPECT_EQ(warm.Observe(true, 654.1), Step::kStale) << i;
   EXPECT_EQ(warm.Observe(true, 654.1), Step::kStalled);
-  // a cold start at the reference (objective 0) is never beaten
+  // a start below every feasible iterate (as a cold start, whose clamped
+  // reference breaks the limits at a lower objective) is never beaten
   StallWatch cold;
   ASSERT_EQ(cold.Observe(false, 0.0), Step::kInfeasible);
   ASSERT_EQ(cold.Observe(true, 700.0), Step::kBest);
