@@ -43,6 +43,7 @@ void BM_Fit(benchmark::State& state, const std::string& path, double trim_start_
             std::optional<double> margin) {
   const JointTrajectory& ref = Clip(path, trim_start_s, duration_s);
   FitOptions options;  // every default limit
+  options.solver = SolverKind::kAlm;
   options.limits.collision_margin_m = margin;
   MujocoInverseDynamics dynamics(Robot(), 0.001);  // as the pipeline: the replay's 1 ms step
   FitResult fit;

@@ -87,6 +87,7 @@ int RefineReport(bool torque, int outer) {
   const odori::RobotModel robot = odori::RobotModel::Load(kModel);
   odori::MujocoInverseDynamics dynamics(robot);
   odori::FitOptions options;
+  options.solver = odori::SolverKind::kAlm;  // the figures this report gave
   // fit.joints default: every joint but the hands (arms, chest, head), so the
   // certificate covers every joint it reports
   options.limits.velocity_scale = 0.8;

@@ -190,7 +190,9 @@ std::string SummaryJson(const RunRecord& r) {
                         {"note", level.note}});
     }
   }
-  j["refine"] = {{"levels_requested", config.refine.levels}, {"levels", levels}};
+  j["refine"] = {{"levels_requested", config.refine.levels},
+                 {"refit_solver", SolverName(RefitSolverFor(config.fit, config.refine.refit_solver))},
+                 {"levels", levels}};
 
   // replay
   Json rp;

@@ -105,7 +105,9 @@ struct ThesisOptions {
 };
 
 struct FitOptions {
-  SolverKind solver = SolverKind::kAlm;
+  // fit.solver. ipopt by default: alm was nowhere 3x faster at the same
+  // objective in bench/solver_bench (README "Solvers"), issue 14's rule.
+  SolverKind solver = SolverKind::kIpopt;
   double knot_period_s = 0.2;        // T [s]
   std::vector<std::string> joints;   // joints optimized; empty = all but the hands
   LimitOptions limits;

@@ -121,6 +121,7 @@ class FitTnlp : public Ipopt::TNLP {
   int iterations = 0;
   double objective = 0.0;
   bool stalled = false;  // stopped at the best feasible iterate (StallWatch)
+  bool kept_best = false;  // failed, and handed back its best feasible iterate
   int num_torque_samples() const { return static_cast<int>(torque_ids_.size()); }
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag, IndexStyleEnum& style) override {
@@ -247,9 +248,20 @@ class FitTnlp : public Ipopt::TNLP {
     return true;
   }
 
-  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number* z_L, const Number* z_U,
-                         Index m, const Number*, const Number* lambda, Number obj_value, const Ipopt::IpoptData*,
+  void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number* z_L, const Number* z_U,
+                         Index m, const Number* g, const Number* lambda, Number obj_value, const Ipopt::IpoptData*,
                          Ipopt::IpoptCalculatedQuantities*) override {
+    // A pass that failed hands back its best feasible iterate unless it
+    // ended at a better feasible point. On the salsa lead at every thesis
+    // limit (experiments/thesis/all_limits.yaml) the torque pass reached
+    // 654.746 at mu 1e-11, every row met and dual infeasibility 2e-5, then
+    // its line search failed and the restoration phase wandered to 669.084
+    // before IPOPT said Infeasible_Problem_Detected.
+    const bool failed = status != Ipopt::SUCCESS && status != Ipopt::STOP_AT_ACCEPTABLE_POINT && !stalled;
+    if (failed && HandBackBestFeasible(!best_x_.empty(), Feasible(m, g), obj_value, stall_.best_objective())) {
+      kept_best = true;
+      stalled = true;  // the same hand-back below
+    }
     if (stalled) {
       objective = stall_.best_objective();
       *x_ = best_x_;  // the multipliers stay those of the last iterate: a warm start only
@@ -287,6 +299,13 @@ class FitTnlp : public Ipopt::TNLP {
   }
 
  private:
+  // Whether constraint values g meet every row to kConstraintTolerance.
+  bool Feasible(Index m, const Number* g) const {
+    for (Index i = 0; i < m; ++i)
+      if (g[i] < cons_[i].lo - kConstraintTolerance || g[i] > cons_[i].hi + kConstraintTolerance) return false;
+    return true;
+  }
+
   // Position in hess_entries_ of each lower-triangle pair (vars[a], vars[c]),
   // row-major over a, c; -1 above the diagonal.
   std::vector<int> LowerIndex(const std::vector<int>& vars) const {
@@ -463,6 +482,7 @@ class IpoptFit {
       out.inner_iterations += nlp->iterations;
       const bool stalled = status == Ipopt::User_Requested_Stop && nlp->stalled;
       message = stalled ? "Stalled_At_Best_Feasible" : StatusName(status);
+      if (nlp->kept_best) message += ", kept its best feasible iterate";
       solved = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level || stalled;
       if (trace_)
         std::fprintf(stderr, "ipopt pass %d: %zu constraints (%d torque samples), %d iterations, %s, objective %.12g, %.2f s\n",

@@ -60,4 +60,12 @@ class StallWatch {
   int stale_ = 0;  // feasible iterates since the best
 };
 
+// Whether a pass that ended without success (not stalled) hands back its
+// best feasible iterate rather than its last point: it has one, and the
+// last point is not a feasible one below it. IPOPT's restoration phase can
+// leave a good feasible iterate for a worse one (ipopt_solver.cc).
+inline bool HandBackBestFeasible(bool has_best, bool last_feasible, double last_objective, double best_objective) {
+  return has_best && !(last_feasible && last_objective < best_objective);
+}
+
 }  // namespace odori::fit_internal

@@ -238,6 +238,20 @@ std::vector<RefineWindow> MapWindows(const std::vector<JointInterval>& errors,
   return windows;
 }
 
+SolverKind RefitSolverFor(const FitOptions& options, RefineOptions::RefitSolver refit) {
+  if (options.solver != SolverKind::kAlm && options.solver != SolverKind::kIpopt) return options.solver;
+  switch (refit) {
+    case RefineOptions::RefitSolver::kAlm:
+      return SolverKind::kAlm;
+    case RefineOptions::RefitSolver::kIpopt:
+      return SolverKind::kIpopt;
+    case RefineOptions::RefitSolver::kAuto:
+      break;
+  }
+  // IPOPT's refits with the collision rows did not end (RefineOptions)
+  return options.limits.collision_margin_m ? SolverKind::kAlm : options.solver;
+}
+
 RefineResult Refine(const JointTrajectory& reference, const HandTargets* hands, const RobotModel& robot,
                     InverseDynamics& dynamics, const FitOptions& options, const RefineOptions& refine,
                     const FitResult& base) {
@@ -303,11 +317,8 @@ RefineResult Refine(const JointTrajectory& reference, const HandTargets* hands, 
     // ipopt refit optimizes torque (RefineOptions::refit_solver). The
     // thesis solver keeps its own torque projection (ch. 5.2).
     FitOptions kinematic = options;
-    if (options.solver == SolverKind::kAlm || options.solver == SolverKind::kIpopt) {
-      if (refine.refit_solver == RefineOptions::RefitSolver::kAlm) kinematic.solver = SolverKind::kAlm;
-      if (refine.refit_solver == RefineOptions::RefitSolver::kIpopt) kinematic.solver = SolverKind::kIpopt;
-      if (kinematic.solver == SolverKind::kAlm) kinematic.limits.torque_scale.reset();
-    }
+    kinematic.solver = RefitSolverFor(options, refine.refit_solver);
+    if (kinematic.solver == SolverKind::kAlm) kinematic.limits.torque_scale.reset();
     FitResult refined = FitTrajectory(reference, hands, robot, dynamics, kinematic, &start);
     refined.certificate = CertifySpline(refined.spline, robot, dynamics, options.limits, reference.rate_hz);
     refined.infeasible = current.infeasible;  // what the level's start could not meet; no refit adds to it

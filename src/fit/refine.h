@@ -18,13 +18,14 @@ struct RefineOptions {
   bool density = true;                 // refine.density: run the density detector
   int min_window_control_points = 6;   // refine.min_window_control_points (thesis 5.6)
   // refine.refit_solver: who re-fits the windows of an alm or ipopt fit.
-  //  kAuto: the fit's own solver; an alm refit leaves torque out and blends
-  //    it back (its torque refits did not converge at T/4), an ipopt refit
-  //    optimizes torque.
-  //  kAlm: alm without torque, blended back, after either fit: after a
-  //    level-0 ipopt fit, the fast pair (salsa lead, torque 0.9, collision
-  //    off: ipopt's level-0 fit 2.1 s against alm's 7.6 s, its level-2 refit
-  //    with torque 97-108 s against alm + blend's 14 s).
+  //  kAuto: the winner for the case (RefitSolverFor): the fit's own solver,
+  //    except that an ipopt fit with the collision limit refits with alm.
+  //    With collision rows IPOPT's refits did not end (salsa lead, every
+  //    default limit: level 1 ran 1,373 iterations to a stall, then 315 to
+  //    Infeasible_Problem_Detected, 173 s; level 2's first pass 671, 142 s),
+  //    where alm + blend passes certified (refinement 51 + 49 s).
+  //  kAlm: alm without torque, blended back (its torque refits did not
+  //    converge at T/4), after either fit.
   //  kIpopt: ipopt with torque optimized, after either fit (slower, lower
   //    RMS: 56 s against 19 s, 0.1122 against 0.1141 rad on the lead at
   //    velocity 0.8, torque 1.0; bench/solver_bench BM_Refine).
@@ -89,6 +90,12 @@ struct RefineResult {
 RefineResult Refine(const JointTrajectory& reference, const HandTargets* hands, const RobotModel& robot,
                     InverseDynamics& dynamics, const FitOptions& options, const RefineOptions& refine,
                     const FitResult& base);
+
+// The solver that re-fits the windows of a fit by `options` under
+// refine.refit_solver `refit` (RefineOptions::RefitSolver says why): alm or
+// ipopt for an alm or ipopt fit, the fit's own solver otherwise (thesis keeps
+// its projection, none is not refined).
+SolverKind RefitSolverFor(const FitOptions& options, RefineOptions::RefitSolver refit);
 
 // Windows of free control points on the refined spline `fine` (period T',
 // m' control points) for flagged intervals: control point i is freed when its

@@ -50,9 +50,9 @@ if expect == "pass":
 else:
     if not s["reasons"]:
         problems.append("a fail verdict without reasons")
-    if s["fit"]["solver"] == "alm" and not s["certificate"]["all_met"]:
+    if s["fit"]["solver"] in ("alm", "ipopt") and not s["certificate"]["all_met"]:
         # odori's optimizer should still certify every limit; reported, not failed
-        print(f"check_experiment: {config}: warning: alm fit not certified: {[v['text'] for v in s['certificate']['violations']]}")
+        print(f"check_experiment: {config}: warning: {s['fit']['solver']} fit not certified: {[v['text'] for v in s['certificate']['violations']]}")
 worst = max((r for r in s["replay"]["error_ratio"].values() if r is not None), default=0.0)
 print(f"check_experiment: {config}: verdict {s['verdict']} (expect {expect}), "
       f"max tracking error/threshold {worst:.3f}, certificate {'met' if s['certificate']['all_met'] else 'not met'}")

@@ -85,7 +85,7 @@ TEST(ConfigTest, AnEmptyMapGivesDocumentedDefaults) {
   EXPECT_EQ(c.scene, (fs::path(SourceRoot()) / "scenes/stage.xml").lexically_normal().string());
   EXPECT_EQ(c.motion.source, kBuiltinDemo);
   EXPECT_TRUE(c.motion.source_path.empty());
-  EXPECT_EQ(c.fit.solver, SolverKind::kAlm);
+  EXPECT_EQ(c.fit.solver, SolverKind::kIpopt);
   EXPECT_EQ(c.fit.knot_period_s, 0.2);
   ASSERT_TRUE(c.fit.limits.angle_buffer_rad.has_value());
   EXPECT_EQ(*c.fit.limits.angle_buffer_rad, 0.0873);
@@ -360,7 +360,7 @@ TEST(ResolvedConfigTest, ReferenceListsEveryKeyWithDefault) {
   for (const ConfigKeyDoc& d : docs) defaults[d.key] = d.default_value;
   EXPECT_EQ(defaults.at("fit.knot_period_s"), "0.2");
   EXPECT_EQ(defaults.at("fit.limits.acceleration.limit"), "null");
-  EXPECT_EQ(defaults.at("fit.solver"), "alm");
+  EXPECT_EQ(defaults.at("fit.solver"), "ipopt");
   EXPECT_EQ(defaults.at("render.camera"), "\"front\"");
   EXPECT_EQ(defaults.at("replay.stop_threshold.fraction_of_range"), "0.02");
   EXPECT_EQ(defaults.count("report.plot_joints"), 1u);

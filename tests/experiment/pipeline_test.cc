@@ -75,7 +75,7 @@ TEST_F(PipelineTest, SummaryAgreesWithTheOutcomeAndHasEveryTiming) {
     EXPECT_TRUE(s["timings_s"][stage].is_number()) << stage;
   EXPECT_EQ(s["limits"].size(), 19u);  // 18 joints and the self-collision limit
   EXPECT_TRUE(s["limits"]["collision"]["min_distance_m"].is_number());  // every joint of the model is certified
-  EXPECT_EQ(s["fit"]["solver"], "alm");
+  EXPECT_EQ(s["fit"]["solver"], "ipopt");  // the default
   // the spline covers the reference and every joint of it
   const CubicSpline spline = ReadSplineJson((*root_ / "a" / "spline.json").string());
   EXPECT_EQ(spline.num_joints(), 18);

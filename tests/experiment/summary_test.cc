@@ -111,7 +111,8 @@ TEST_F(SummaryJsonTest, HasTheContractNames) {
   const nlohmann::json j = nlohmann::json::parse(SummaryJson(record_));
   EXPECT_EQ(j["verdict"], "pass");
   EXPECT_TRUE(j["reasons"].is_array());
-  EXPECT_EQ(j["fit"]["solver"], "alm");
+  EXPECT_EQ(j["fit"]["solver"], "ipopt");  // the default
+  EXPECT_EQ(j["refine"]["refit_solver"], "alm");  // auto after an ipopt fit with the collision limit
   EXPECT_TRUE(j["fit"]["rms_error_rad"].is_number());
   EXPECT_TRUE(j["fit"]["max_error_rad"].is_number());
   EXPECT_EQ(j["limits"]["RARM_JOINT0"]["angle"], 0.5);

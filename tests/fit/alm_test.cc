@@ -27,6 +27,7 @@ TEST(AlmFitTest, ThesisVelocityModeOvershootsWhileExactDoesNot) {
   MujocoInverseDynamics dyn(Hrp2());
   const JointTrajectory ref = FastElbow(2.0);
   FitOptions options;
+  options.solver = SolverKind::kAlm;
   options.limits.torque_scale.reset();
   options.limits.velocity_scale = 0.8;
   options.limits.velocity_mode = VelocityMode::kThesis;
@@ -79,6 +80,7 @@ TEST(AlmFitTest, UnreachableWindowIsInfeasibleWithJointTimeAndExcess) {
   FitStart start{CubicSpline(0.0, 0.2, {"RARM_JOINT3"}, cp), Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic>::Constant(23, 1, false)};
   for (int i = 10; i <= 12; ++i) start.free(i, 0) = true;
   FitOptions options;
+  options.solver = SolverKind::kAlm;
   options.limits.torque_scale.reset();
   options.limits.velocity_scale = 0.8;
   options.max_outer_iterations = 8;
@@ -94,6 +96,7 @@ TEST(AlmFitTest, UnreachableWindowIsInfeasibleWithJointTimeAndExcess) {
 TEST(AlmFitTest, WarmStartMovesOnlyFreeControlPointsAndHoldsLimitsAcrossEdges) {
   MujocoInverseDynamics dyn(Hrp2());
   FitOptions options;
+  options.solver = SolverKind::kAlm;
   options.limits.torque_scale.reset();
   options.limits.velocity_scale = 0.8;
   options.limits.acceleration_limit = 20.0;

@@ -60,6 +60,7 @@ const Clip& SalsaStart() {
 
 FitOptions Options(std::optional<double> margin) {
   FitOptions options;
+  options.solver = SolverKind::kAlm;
   options.limits.collision_margin_m = margin;
   options.limits.torque_scale.reset();  // kinematic limits and collision: the fast fit
   return options;

@@ -90,5 +90,17 @@ TEST(StallWatchTest, NoStallBeforeTheBestGainsOnTheStart) {
   for (int i = 0; i < 500; ++i) EXPECT_EQ(cold.Observe(true, 700.0), Step::kStale);
 }
 
+TEST(HandBackBestFeasibleTest, AFailedPassKeepsItsBestUnlessItEndedFeasibleBelowIt) {
+  // thesis/all_limits' torque pass: best feasible 654.746, then the
+  // restoration phase ended feasible at 669.084: the best is handed back
+  EXPECT_TRUE(HandBackBestFeasible(true, true, 669.084, 654.746));
+  // a last point that breaks a row is never kept over a feasible best
+  EXPECT_TRUE(HandBackBestFeasible(true, false, 600.0, 654.746));
+  // a feasible last point below the best is the better answer
+  EXPECT_FALSE(HandBackBestFeasible(true, true, 650.0, 654.746));
+  // no feasible iterate: nothing to hand back
+  EXPECT_FALSE(HandBackBestFeasible(false, false, 600.0, 0.0));
+}
+
 }  // namespace
 }  // namespace odori::fit_internal

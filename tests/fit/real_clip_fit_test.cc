@@ -54,6 +54,7 @@ TEST(RealClipFitTest, VelocityWithAnActiveAccelerationLimitConverges) {
   // velocity limit after 30 rounds
   MujocoInverseDynamics dyn(Hrp2());
   FitOptions options;
+  options.solver = SolverKind::kAlm;
   options.limits.angle_buffer_rad = 0.0;
   options.limits.velocity_scale = 1.0;
   options.limits.acceleration_limit = 50.0;
@@ -65,10 +66,33 @@ TEST(RealClipFitTest, VelocityWithAnActiveAccelerationLimitConverges) {
   EXPECT_GT(acceleration, 0.99);  // the acceleration limit binds
 }
 
+TEST(RealClipFitTest, IpoptHoldsItsBestFeasibleIterateAtEveryThesisLimit) {
+  // experiments/thesis/all_limits.yaml's fit (velocity 1.0, torque 1.0,
+  // angle 5 deg, collision 1 cm): the torque pass's line search failed near
+  // its optimum and the restoration phase ended at a worse point, with
+  // neither limit binding (velocity 0.995, torque 0.984; objective 669.1
+  // against 654.7). Handed back the best feasible iterate, the fit binds both.
+  MujocoInverseDynamics dyn(Hrp2(), 0.001);  // as the pipeline: the replay's 1 ms step
+  FitOptions options;
+  options.solver = SolverKind::kIpopt;
+  options.limits.torque_scale = 1.0;
+  const FitResult fit = FitTrajectory(SalsaLead(), nullptr, Hrp2(), dyn, options);
+  ExpectConvergedAndCertified(fit, options);
+  EXPECT_TRUE(fit.certificate.all_met) << ::testing::PrintToString(fit.certificate.violations);
+  double velocity = 0.0, torque = 0.0;
+  for (const JointCertificate& jc : fit.certificate.joints) {
+    velocity = std::max(velocity, jc.velocity.ratio);
+    torque = std::max(torque, jc.torque.ratio);
+  }
+  EXPECT_GT(velocity, 0.999);
+  EXPECT_GT(torque, 0.999);
+}
+
 TEST(RealClipFitTest, ArmVelocityAndTorqueLimitsConverge) {
   // the fit benchmark's case (bench/fit_bench.cc): velocity 0.8, torque 1.0 on the arms
   MujocoInverseDynamics dyn(Hrp2());
   FitOptions options;
+  options.solver = SolverKind::kAlm;
   options.joints = {"RARM_JOINT0", "RARM_JOINT1", "RARM_JOINT2", "RARM_JOINT3", "RARM_JOINT4", "RARM_JOINT5",
                     "LARM_JOINT0", "LARM_JOINT1", "LARM_JOINT2", "LARM_JOINT3", "LARM_JOINT4", "LARM_JOINT5"};
   options.limits.velocity_scale = 0.8;
@@ -90,7 +114,8 @@ TEST(RealClipFitTest, BothRefinementLevelsLowerTheDemoErrorWithTorqueLimits) {
   // blend holds it
   MujocoInverseDynamics dyn(Hrp2());
   const RetargetResult demo = MakeDemoDance(Hrp2(), RetargetOptions());
-  const FitOptions options;
+  FitOptions options;
+  options.solver = SolverKind::kAlm;
   const FitResult base = FitTrajectory(demo.trajectory, &demo.hands, Hrp2(), dyn, options);
   ASSERT_TRUE(base.certificate.all_met);
   const RefineResult refined = Refine(demo.trajectory, &demo.hands, Hrp2(), dyn, options, RefineOptions(), base);
@@ -111,6 +136,7 @@ TEST(RealClipFitTest, BothRefinementLevelsLowerTheSalsaErrorWithTorqueLimits) {
   // 300 s and was rejected 1.33x over CHEST_JOINT0's torque limit.
   MujocoInverseDynamics dyn(Hrp2());
   FitOptions options;
+  options.solver = SolverKind::kAlm;
   options.limits.velocity_scale = 0.8;
   // the torque blend alone (collision_fit_test covers refinement with the
   // collision limit; with it, level 2 lowers this clip's RMS by 1%, not 3%)

@@ -122,6 +122,7 @@ class RefineTest : public ::testing::Test {
   }
   static FitOptions Options() {
     FitOptions options;
+    options.solver = SolverKind::kAlm;
     // tight: both limits are active in the base fit and after refinement
     options.limits.velocity_scale = 0.3;
     options.limits.torque_scale = 0.3;
@@ -394,6 +395,35 @@ TEST(RefineIpoptTest, IpoptRefitsOptimizeTorqueWithoutBlending) {
   double torque = 0.0;
   for (const JointCertificate& jc : refined.fit.certificate.joints) torque = std::max(torque, jc.torque.ratio);
   EXPECT_GT(torque, 0.99);  // the torque limit binds
+}
+
+// auto is the winner case by case: the fit's solver, but alm after an ipopt
+// fit with the collision limit; alm and ipopt override it; thesis keeps its
+// own projection whatever is asked.
+TEST(RefineIpoptTest, RefitSolverForPicksTheWinnerOfEachCase) {
+  using Refit = RefineOptions::RefitSolver;
+  constexpr SolverKind kAlm = SolverKind::kAlm, kIpopt = SolverKind::kIpopt, kThesis = SolverKind::kThesis;
+  struct Case {
+    SolverKind fit;
+    bool collision;
+    Refit refit;
+    SolverKind expected;
+  };
+  const Case cases[] = {
+      {kIpopt, true, Refit::kAuto, kAlm},     {kIpopt, true, Refit::kIpopt, kIpopt},
+      {kIpopt, false, Refit::kAuto, kIpopt},  {kIpopt, false, Refit::kAlm, kAlm},
+      {kAlm, true, Refit::kAuto, kAlm},       {kAlm, false, Refit::kAuto, kAlm},
+      {kAlm, false, Refit::kIpopt, kIpopt},   {kThesis, false, Refit::kAlm, kThesis},
+      {kThesis, true, Refit::kIpopt, kThesis},
+  };
+  for (const Case& c : cases) {
+    FitOptions options;
+    options.solver = c.fit;
+    if (!c.collision) options.limits.collision_margin_m.reset();
+    EXPECT_EQ(RefitSolverFor(options, c.refit), c.expected)
+        << SolverName(c.fit) << (c.collision ? " with" : " without") << " collision, refit " << static_cast<int>(c.refit);
+  }
+  EXPECT_TRUE(FitOptions().limits.collision_margin_m.has_value());  // the default: collision on
 }
 
 // refine.refit_solver after a level-0 ipopt fit: auto refits with ipopt,
