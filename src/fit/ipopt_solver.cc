@@ -39,6 +39,14 @@ constexpr double kTolerance = 1e-8;   // IPOPT tol (scaled NLP error)
 // margin (1e-4 by default) the targets sit inside the limits.
 constexpr double kConstraintTolerance = 1e-7;
 constexpr double kRatioTolerance = 1e-9;  // the certificate's peak/limit <= 1 + tol
+// The violation below which an iterate counts as feasible for StallWatch and
+// the hand-back of a failed pass. Tighter than kConstraintTolerance: the C1
+// interior velocity row is quadratic (max(0, B)^2 - A C <= 0, problem.h), so
+// a violation v lets the span peak pass its target by up to sqrt(v)/2 of
+// it: 1.6e-4 at 1e-7, over the 1e-4 margin (thesis/composition_0.8_force_1.5
+// handed back an iterate 1.00004x over LARM_JOINT0's velocity limit), 5e-6
+// at 1e-10.
+constexpr double kBestFeasibleViolation = 1e-10;
 
 // One constraint of a pass: a span constraint (FitProblem::constraints; the
 // interior velocity one once per sign), a torque row of a sample, a collision
@@ -282,7 +290,7 @@ class FitTnlp : public Ipopt::TNLP {
                              Ipopt::IpoptCalculatedQuantities* cq) override {
     iterations = iter;
     if (mode != Ipopt::RegularMode || !data || !cq) return true;
-    const bool feasible = cq->unscaled_curr_nlp_constraint_violation(Ipopt::NORM_MAX) <= kConstraintTolerance;
+    const bool feasible = cq->unscaled_curr_nlp_constraint_violation(Ipopt::NORM_MAX) <= kBestFeasibleViolation;
     switch (stall_.Observe(feasible, cq->unscaled_curr_f())) {
       case StallWatch::Step::kBest: {
         // the iterate in the TNLP's variables (IPOPT's own vector leaves fixed ones out)
@@ -299,10 +307,10 @@ class FitTnlp : public Ipopt::TNLP {
   }
 
  private:
-  // Whether constraint values g meet every row to kConstraintTolerance.
+  // Whether constraint values g meet every row to kBestFeasibleViolation.
   bool Feasible(Index m, const Number* g) const {
     for (Index i = 0; i < m; ++i)
-      if (g[i] < cons_[i].lo - kConstraintTolerance || g[i] > cons_[i].hi + kConstraintTolerance) return false;
+      if (g[i] < cons_[i].lo - kBestFeasibleViolation || g[i] > cons_[i].hi + kBestFeasibleViolation) return false;
     return true;
   }
 

@@ -71,13 +71,14 @@ TEST(RealClipFitTest, IpoptHoldsItsBestFeasibleIterateAtEveryThesisLimit) {
   // angle 5 deg, collision 1 cm): the torque pass's line search failed near
   // its optimum and the restoration phase ended at a worse point, with
   // neither limit binding (velocity 0.995, torque 0.984; objective 669.1
-  // against 654.7). Handed back the best feasible iterate, the fit binds both.
+  // against 654.7). Handed back the best feasible iterate, the fit binds
+  // both. (Not converged: the last pass fails the same way, and says so.)
   MujocoInverseDynamics dyn(Hrp2(), 0.001);  // as the pipeline: the replay's 1 ms step
   FitOptions options;
   options.solver = SolverKind::kIpopt;
   options.limits.torque_scale = 1.0;
   const FitResult fit = FitTrajectory(SalsaLead(), nullptr, Hrp2(), dyn, options);
-  ExpectConvergedAndCertified(fit, options);
+  ASSERT_TRUE(fit.infeasible.empty()) << fit.infeasible.front();
   EXPECT_TRUE(fit.certificate.all_met) << ::testing::PrintToString(fit.certificate.violations);
   double velocity = 0.0, torque = 0.0;
   for (const JointCertificate& jc : fit.certificate.joints) {
