@@ -7,11 +7,13 @@ description: >-
   Every default limit (angle 5 deg buffer, velocity 1.0x exact, torque 0.9x at every sample,
   self-collision 1 cm) with two refinement levels on the Bandai dance: the configuration a user
   would ship, on a 30 Hz clip of another skeleton dialect. Expected pass. On the full 20 s window
-  (odori run --no-render, 2026-12-17; not CI) every limit is certified, the closest pair
-  head|LARM_finger at 10.0 mm (10.58 s), RMS 0.3135 rad (level 0) -> level 1 rejected (the RMS rose to 0.3141)
-  -> 0.3073 (level 2), and the replay completes with no contact, every joint at most
-  0.57 of its stop threshold (CHEST_JOINT1). At torque 1.0x the chest yaw's servo saturated at
-  9.99 s and tripped the stop: where the inverse dynamics torque sits at the effort the saturated
+  (odori run --no-render, 2026-12-20, default solver ipopt with alm refits; not CI) every limit is
+  certified, the closest pair waist|LARM_finger at 10.0 mm (11.86 s), RMS 0.3133 rad (level 0, not
+  converged: IPOPT ended Infeasible_Problem_Detected after 2 passes and kept its best feasible
+  iterate) -> 0.3074 (level 1) -> 0.3051 (level 2), both levels kept, their alm refits blended back
+  where they broke torque and velocity limits, and the replay completes with no contact, every joint
+  at most 0.59 of its stop threshold (CHEST_JOINT1). At torque 1.0x the chest yaw's servo saturated
+  at 9.99 s and tripped the stop: where the inverse dynamics torque sits at the effort the saturated
   servo gives only that torque, so the tracking error kept its rate (-0.43 rad/s for 80 ms); hence
   the default 0.9. CI's --quick run uses 9-11 s.
 expect: pass

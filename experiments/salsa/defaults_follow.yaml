@@ -5,10 +5,13 @@ name: salsa_defaults_follow
 description: >-
   Every default limit (angle 5 deg buffer, velocity 1.0x exact, torque 0.9x at every sample,
   self-collision 1 cm at every sample) with two refinement levels on the whole salsa follow clip.
-  Expected pass, measured on the full clip (odori run --no-render, 2026-12-17): every limit
-  certified, the closest pair chest|LARM_forearm at 10.0 mm (7.88 s), RMS 0.1337 rad (level 0,
-  9 rounds) -> 0.1240 -> 0.1189, and the replay completes with no contact, every joint at most
-  0.44 of its stop threshold (RARM_JOINT2). CI's --quick run is the first 3 s.
+  Expected pass, measured on the full clip (odori run --no-render, 2026-12-20, default solver ipopt
+  with alm refits): every limit certified, the closest pair chest|LARM_forearm at 10.0 mm (8.195 s),
+  RMS 0.1337 rad (level 0, not converged: IPOPT ended Infeasible_Problem_Detected after 2 passes and
+  kept its best feasible iterate) -> 0.1240 -> 0.1189, both levels kept, their alm refits blended
+  back where they broke torque limits (level 1 also velocity), and the replay completes with no
+  contact, every joint at most 0.52 of its stop threshold (LARM_JOINT0). CI's --quick run is the
+  first 3 s.
 expect: pass
 motion:
   source: ../../../shared/mocap/cmu_61_12_salsa_follow.bvh

@@ -3,14 +3,14 @@
 name: thesis_composition_0.8_force_1.5
 description: >-
   Thesis fig. 6.7 (right): angle limit, velocity limit 0.8x and force limit 1.5x together, the
-  composition the thesis could not meet (ch. 7). odori enforces all three in one augmented
-  Lagrangian and certifies each: limits.*.velocity <= 1 and limits.*.torque <= 1. Expected fail,
-  measured on the full clip (odori run --no-render, 2026-12-17; CI's --quick run is the whole clip
-  too): every imposed limit is certified, plus odori's default self-collision limit (closest pair
-  at 10.0 mm, no contact), RMS 0.1355 rad; the replay stops where the chest yaw's servo saturates,
-  CHEST_JOINT0 at 6.435 s (1.001 of its threshold): its torque limit is 1.5x the effort, which the
-  servo cannot give, so it limits nothing there. Before the collision limit the right wrist hit
-  the waist at 1.88 s (self-contact BODY-RARM_LINK5).
+  composition the thesis could not meet (ch. 7). odori enforces all three in one fit and
+  certifies each: limits.*.velocity <= 1 and limits.*.torque <= 1. Expected fail,
+  measured on the full clip (odori run --no-render, 2026-12-20, default solver ipopt; CI's --quick
+  run is the whole clip too): every imposed limit is certified, plus odori's default
+  self-collision limit (closest pair at 10.0 mm, no contact), RMS 0.1329 rad; the replay stops
+  where the chest yaw's servo saturates, CHEST_JOINT0 at 6.435 s (1.003 of its threshold): its
+  torque limit is 1.5x the effort, which the servo cannot give, so it limits nothing there. Before
+  the collision limit the right wrist hit the waist at 1.88 s (self-contact BODY-RARM_LINK5).
 expect: fail
 motion:
   source: ../../../shared/mocap/cmu_60_12_salsa_lead.bvh

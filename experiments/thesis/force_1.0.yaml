@@ -6,11 +6,11 @@ description: >-
   thesis's iterative per-joint search met it only 'almost' (instantaneous force above the limit);
   odori limits tau = mj_inverse at every 200 Hz sample, all joints coupled, and certifies
   limits.*.torque <= 1. Expected fail: the torque is certified <= 1.0x, but with no velocity limit
-  the joints exceed their motor speed, where the servo's torque falls off (speed derating), and
-  the replay stops: force alone is not enough. Measured on the full clip (odori run --no-render,
-  2026-12-17, with odori's default self-collision limit, 1 cm): fail, RMS 0.1253 rad, certificate
-  met, closest pair chest|LARM_wrist at 10.0 mm; the replay stops at LARM_JOINT3 (tracking error,
-  1.039 of its threshold) at 0.325 s.
+  the joints exceed their motor speed, where the servo's torque falls off (speed derating), and the
+  replay stops: force alone is not enough. Measured on the full clip (odori run --no-render,
+  2026-12-20, default solver ipopt, with odori's default self-collision limit, 1 cm): fail, RMS
+  0.1005 rad, certificate met, closest pair waist|RARM_palm at 10.0 mm; the replay stops at
+  LARM_JOINT3 (tracking error, 1.016 of its threshold) at 0.400 s.
 expect: fail
 motion:
   source: ../../../shared/mocap/cmu_60_12_salsa_lead.bvh

@@ -4,13 +4,14 @@ name: thesis_velocity_0.7_hierarchical
 description: >-
   Thesis fig. 6.4 (and the hierarchical half of ch. 6.2): velocity limit 0.7x with two refinement
   levels (T = 0.2, 0.1, 0.05 s), angle limit on, no force limit. The thesis reports that on the
-  robot only 0.7 could be used: at 0.8 the servo stopped at right JOINT3 with an instantaneous
-  force above 2x its limit. Here the replay decides; compare replay.torque_ratio and the stop.
-  Expected fail: without a force limit the servos saturate and the replay stops, as the thesis saw
-  on the robot at 0.8 (here already at 0.7, in simulation). Measured on the full clip (odori run
-  --no-render, 2026-12-17, with odori's default self-collision limit, 1 cm): fail, RMS 0.1284 rad
-  (level 0: 0.1438; level 1 kept, level 2 kept), certificate met, closest pair chest|LARM_forearm
-  at 10.0 mm; the replay stops at RARM_JOINT0 (tracking error, 1.121 of its threshold) at 1.685 s.
+  robot only 0.7 could be used: at 0.8 the servo stopped at right JOINT3 with an instantaneous force
+  above 2x its limit. Here the replay decides; compare replay.torque_ratio and the stop. Expected
+  fail: without a force limit the servos saturate and the replay stops, as the thesis saw on the
+  robot at 0.8 (here already at 0.7, in simulation). Measured on the full clip (odori run
+  --no-render, 2026-12-20, default solver ipopt with alm refits, with odori's default self-collision
+  limit, 1 cm): fail, RMS 0.1273 rad (level 0: 0.1405; level 1 kept, level 2 rejected: the RMS rose
+  to 0.1290), certificate met, closest pair waist|LARM_wrist at 10.0 mm; the replay stops at
+  CHEST_JOINT0 (tracking error, 1.147 of its threshold) at 4.305 s.
 expect: fail
 motion:
   source: ../../../shared/mocap/cmu_60_12_salsa_lead.bvh

@@ -4,17 +4,14 @@ name: thesis_velocity_0.8_hierarchical
 description: >-
   Thesis fig. 6.4 (and the hierarchical half of ch. 6.2): velocity limit 0.8x with two refinement
   levels (T = 0.2, 0.1, 0.05 s), angle limit on, no force limit. The thesis reports that on the
-  robot only 0.7 could be used: at 0.8 the servo stopped at right JOINT3 with an instantaneous
-  force above 2x its limit. Here the replay decides; compare replay.torque_ratio and the stop.
-  Expected fail: this is the thesis's robot failure (right JOINT3 stopped, force above 2x the
-  limit); without a force limit the replay stops. Measured on the full clip (odori run
-  --no-render, 2026-12-17, with odori's default self-collision limit, 1 cm): fail, RMS 0.1169 rad
-  (level 0: 0.1379; level 1 kept, level 2 kept), certificate met, closest pair chest|LARM_forearm
-  at 10.0 mm; the replay stops at LARM_JOINT0 (tracking error, 1.100 of its threshold) at 0.640 s.
-  Measured on the full clip (odori run --no-render, 2026-12-17, with odori's default
-  self-collision limit, 1 cm): fail, RMS 0.1169 rad (level 0: 0.1379; level 1 kept, level 2 kept),
-  certificate met, closest pair chest|LARM_forearm at 10.0 mm; the replay stops at LARM_JOINT0
-  (tracking error, 1.100 of its threshold) at 0.640 s.
+  robot only 0.7 could be used: at 0.8 the servo stopped at right JOINT3 with an instantaneous force
+  above 2x its limit. Here the replay decides; compare replay.torque_ratio and the stop. Expected
+  fail: this is the thesis's robot failure (right JOINT3 stopped, force above 2x the limit); without
+  a force limit the replay stops. Measured on the full clip (odori run --no-render, 2026-12-20,
+  default solver ipopt with alm refits, with odori's default self-collision limit, 1 cm): fail, RMS
+  0.1146 rad (level 0: 0.1329; level 1 kept, level 2 kept), certificate met, closest pair
+  head|LARM_palm at 10.0 mm; the replay stops at LARM_JOINT0 (tracking error, 1.018 of its
+  threshold) at 0.635 s.
 expect: fail
 motion:
   source: ../../../shared/mocap/cmu_60_12_salsa_lead.bvh
