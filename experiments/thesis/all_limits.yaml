@@ -23,7 +23,7 @@ fit:
 refine:
   levels: 0
 
-# a single-level fit of the whole clip takes seconds, and its servo stop
-# comes after 4 s: CI's --quick run uses the whole clip
+# a single-level fit of the whole clip takes seconds, and its expected pass
+# is a replay of the whole clip: CI's --quick run uses the whole clip
 quick:
   duration_s: 15
