@@ -266,11 +266,8 @@ class FitTnlp : public Ipopt::TNLP {
     // its line search failed and the restoration phase wandered to 669.084
     // before IPOPT said Infeasible_Problem_Detected.
     const bool failed = status != Ipopt::SUCCESS && status != Ipopt::STOP_AT_ACCEPTABLE_POINT && !stalled;
-    if (failed && HandBackBestFeasible(!best_x_.empty(), Feasible(m, g), obj_value, stall_.best_objective())) {
-      kept_best = true;
-      stalled = true;  // the same hand-back below
-    }
-    if (stalled) {
+    kept_best = failed && HandBackBestFeasible(!best_x_.empty(), Feasible(m, g), obj_value, stall_.best_objective());
+    if (stalled || kept_best) {
       objective = stall_.best_objective();
       *x_ = best_x_;  // the multipliers stay those of the last iterate: a warm start only
     } else {
