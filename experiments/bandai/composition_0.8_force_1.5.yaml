@@ -7,7 +7,7 @@ description: >-
   Thesis fig. 6.7 (right) on the Bandai dance: angle, velocity 0.8x and force 1.5x together, each
   certified. Expected pass on CI's --quick run (the first 4 s of the window, 9-13 s), which ends
   before the stop of the full window. Measured on the full 20 s window (odori run --no-render,
-  2026-12-20, default solver ipopt, with odori's default self-collision limit, 1 cm): fail, RMS
+  2026-12-21, default solver ipopt, with odori's default self-collision limit, 1 cm): fail, RMS
   0.3343 rad, certificate met, closest pair waist|LARM_palm at 10.0 mm; the replay stops at
   CHEST_JOINT0 (tracking error, 1.048 of its threshold) at 9.020 s.
 expect: pass

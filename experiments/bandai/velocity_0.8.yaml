@@ -8,7 +8,7 @@ description: >-
   limit; odori's exact velocity bound keeps limits.*.velocity <= 1 where the thesis allowed 1.25x.
   Expected pass on CI's --quick run (the first 4 s of the window, 9-13 s), which ends before
   the stop of the full window.
-  Measured on the full 20 s window (odori run --no-render, 2026-12-20, default solver ipopt, with
+  Measured on the full 20 s window (odori run --no-render, 2026-12-21, default solver ipopt, with
   odori's default self-collision limit, 1 cm): fail, RMS 0.3343 rad, certificate met, closest pair
   waist|LARM_palm at 10.0 mm; the replay stops at CHEST_JOINT0 (tracking error, 1.048 of its
   threshold) at 9.020 s.

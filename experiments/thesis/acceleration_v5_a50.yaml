@@ -6,7 +6,7 @@ description: >-
   acceleration 50 rad/s^2 limits, no force limit. The thesis's velocity limit of 5 rad/s is above
   every HRP-2 arm limit (2.24-4.73 rad/s), so odori keeps the model's limits (scale 1.0), which
   imply it; the acceleration limit is exact at the knots (q'' is piecewise linear). Expected fail,
-  measured on the full clip (odori run --no-render, 2026-12-20, default solver ipopt; CI's --quick
+  measured on the full clip (odori run --no-render, 2026-12-21, default solver ipopt; CI's --quick
   run is the whole clip too): every imposed limit is certified, plus odori's default
   self-collision limit (closest pair at 10.0 mm, no contact), RMS 0.1172 rad; the replay stops
   where the chest yaw's servo saturates, CHEST_JOINT0 at 6.640 s (1.039 of its threshold): with no

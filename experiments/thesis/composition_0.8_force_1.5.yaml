@@ -5,7 +5,7 @@ description: >-
   Thesis fig. 6.7 (right): angle limit, velocity limit 0.8x and force limit 1.5x together, the
   composition the thesis could not meet (ch. 7). odori enforces all three in one fit and
   certifies each: limits.*.velocity <= 1 and limits.*.torque <= 1. Expected fail,
-  measured on the full clip (odori run --no-render, 2026-12-20, default solver ipopt; CI's --quick
+  measured on the full clip (odori run --no-render, 2026-12-21, default solver ipopt; CI's --quick
   run is the whole clip too): every imposed limit is certified, plus odori's default
   self-collision limit (closest pair at 10.0 mm, no contact), RMS 0.1329 rad; the replay stops
   where the chest yaw's servo saturates, CHEST_JOINT0 at 6.435 s (1.003 of its threshold): its

@@ -6,7 +6,7 @@ description: >-
   notes that the velocity limit alone can raise the force (middle of its force trajectory) and
   that limiting velocity and force together was 'yet to be found'. odori's angle limit is the 5
   deg buffer, not the thesis's 80% of range. Expected fail, measured on the full clip (odori run
-  --no-render, 2026-12-20, default solver ipopt; CI's --quick run is the whole clip too): every
+  --no-render, 2026-12-21, default solver ipopt; CI's --quick run is the whole clip too): every
   imposed limit is certified, plus odori's default self-collision limit (closest pair at 10.0 mm,
   no contact), RMS 0.1329 rad; the replay stops where the chest yaw's servo saturates,
   CHEST_JOINT0 at 6.435 s (1.003 of its threshold): with no force limit the chest's inverse

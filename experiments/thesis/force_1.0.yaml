@@ -8,7 +8,7 @@ description: >-
   limits.*.torque <= 1. Expected fail: the torque is certified <= 1.0x, but with no velocity limit
   the joints exceed their motor speed, where the servo's torque falls off (speed derating), and the
   replay stops: force alone is not enough. Measured on the full clip (odori run --no-render,
-  2026-12-20, default solver ipopt, with odori's default self-collision limit, 1 cm): fail, RMS
+  2026-12-21, default solver ipopt, with odori's default self-collision limit, 1 cm): fail, RMS
   0.1005 rad, certificate met, closest pair waist|RARM_palm at 10.0 mm; the replay stops at
   LARM_JOINT3 (tracking error, 1.016 of its threshold) at 0.400 s.
 expect: fail

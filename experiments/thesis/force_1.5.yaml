@@ -7,11 +7,9 @@ description: >-
   odori limits tau = mj_inverse at every 200 Hz sample, all joints coupled, and certifies
   limits.*.torque <= 1. Expected fail: a reference torque of up to 1.5x the effort limit cannot be
   delivered by servos clamped at 1.0x, and there is no velocity limit, so the replay stops. Measured
-  on the full clip (odori run --no-render, 2026-12-20, default solver ipopt, with odori's default
-  self-collision limit, 1 cm): fail, RMS 0.1000 rad (fit not converged: IPOPT ended
-  Infeasible_Problem_Detected after 2 passes and kept its best feasible iterate), certificate met,
-  closest pair waist|RARM_palm at 10.0 mm; the replay stops at LARM_JOINT3 (tracking error, 1.016 of
-  its threshold) at 0.400 s.
+  on the full clip (odori run --no-render, 2026-12-21, default solver ipopt, with odori's default
+  self-collision limit, 1 cm): fail, RMS 0.1000 rad, certificate met, closest pair waist|RARM_palm
+  at 10.0 mm; the replay stops at LARM_JOINT3 (tracking error, 1.016 of its threshold) at 0.400 s.
 expect: fail
 motion:
   source: ../../../shared/mocap/cmu_60_12_salsa_lead.bvh

@@ -5,10 +5,9 @@ description: >-
   Thesis fig. 6.6 (left): no force limit (torque.scale null) and no velocity limit, angle limit on;
   the baseline the force limits are compared with. odori reports the torque peaks it leaves
   (certificate torque null, replay.torque_ratio measured). Expected fail: with neither force nor
-  velocity limit the replay stops. Measured on the full clip (odori run --no-render, 2026-12-20,
-  default solver ipopt, with odori's default self-collision limit, 1 cm): fail, RMS 0.1000 rad (fit
-  not converged: IPOPT ended Infeasible_Problem_Detected after 2 passes and kept its best feasible
-  iterate), certificate met, closest pair head|LARM_palm at 10.0 mm; the replay stops at LARM_JOINT3
+  velocity limit the replay stops. Measured on the full clip (odori run --no-render, 2026-12-21,
+  default solver ipopt, with odori's default self-collision limit, 1 cm): fail, RMS 0.1000 rad,
+  certificate met, closest pair waist|RARM_palm at 10.0 mm; the replay stops at LARM_JOINT3
   (tracking error, 1.016 of its threshold) at 0.400 s.
 expect: fail
 motion:

@@ -5,7 +5,7 @@ description: >-
   Thesis fig. 6.3: velocity limit 0.7x on a single-level B-spline (T = 0.2 s), angle limit on (5
   deg buffer), no force limit. The thesis checks only the begin and middle of each period, so its
   peaks reach 1.25x the limit; odori bounds the exact span peak, so limits.*.velocity must stay <=
-  1. Expected fail, measured on the full clip (odori run --no-render, 2026-12-20, default solver
+  1. Expected fail, measured on the full clip (odori run --no-render, 2026-12-21, default solver
   ipopt; CI's --quick run is the whole clip too): every imposed limit is certified, plus odori's
   default self-collision limit (closest pair at 10.0 mm, no contact), RMS 0.1405 rad; the replay
   stops where the chest yaw's servo saturates, CHEST_JOINT0 at 6.640 s (1.069 of its threshold):

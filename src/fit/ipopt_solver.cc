@@ -34,7 +34,14 @@ using Ipopt::Number;
 constexpr double kInf = 1e19;         // IPOPT's default nlp_upper_bound_inf
 constexpr int kMaxPasses = 12;        // screen, solve, add what broke, re-solve
 constexpr int kMaxIterations = 3000;  // IPOPT iterations per pass
-constexpr double kTolerance = 1e-8;   // IPOPT tol (scaled NLP error)
+// IPOPT tol (scaled NLP error). Not IPOPT's 1e-8: the torque, hand and
+// collision Jacobians are forward differences (about 1e-7 relative), and
+// at mu = 1e-11 the dual infeasibility then wandered at 1e-5..1e-4 long
+// after the objective had settled, until the line search failed
+// (Infeasible_Problem_Detected). Salsa lead at every default limit,
+// refine.levels=0: 1e-8 took 367 iterations in three passes, two of them
+// failed; 1e-6 took 184, all three succeeded, the same objective to 1e-9.
+constexpr double kTolerance = 1e-6;
 // Absolute violation of the normalized constraints accepted: far below the
 // margin (1e-4 by default) the targets sit inside the limits.
 constexpr double kConstraintTolerance = 1e-7;
