@@ -267,11 +267,13 @@ class FitTnlp : public Ipopt::TNLP {
                          Index m, const Number* g, const Number* lambda, Number obj_value, const Ipopt::IpoptData*,
                          Ipopt::IpoptCalculatedQuantities*) override {
     // A pass that failed hands back its best feasible iterate unless it
-    // ended at a better feasible point. On the salsa lead at every thesis
-    // limit (experiments/thesis/all_limits.yaml) the torque pass reached
-    // 654.746 at mu 1e-11, every row met and dual infeasibility 2e-5, then
-    // its line search failed and the restoration phase wandered to 669.084
-    // before IPOPT said Infeasible_Problem_Detected.
+    // ended at a better feasible point. At tol 1e-8, on the salsa lead at
+    // every thesis limit (experiments/thesis/all_limits.yaml), the torque
+    // pass reached 654.746 at mu 1e-11, every row met and dual infeasibility
+    // 2e-5, then its line search failed and the restoration phase wandered
+    // to 669.084 before IPOPT said Infeasible_Problem_Detected. At
+    // kTolerance that pass succeeds; the salsa follow and the Bandai dance
+    // at every default limit still end this way.
     const bool failed = status != Ipopt::SUCCESS && status != Ipopt::STOP_AT_ACCEPTABLE_POINT && !stalled;
     kept_best = failed && HandBackBestFeasible(!best_x_.empty(), Feasible(m, g), obj_value, stall_.best_objective());
     if (stalled || kept_best) {
