@@ -46,14 +46,7 @@ constexpr double kTolerance = 1e-6;
 // margin (1e-4 by default) the targets sit inside the limits.
 constexpr double kConstraintTolerance = 1e-7;
 constexpr double kRatioTolerance = 1e-9;  // the certificate's peak/limit <= 1 + tol
-// The violation below which an iterate counts as feasible for StallWatch and
-// the hand-back of a failed pass. Tighter than kConstraintTolerance: the C1
-// interior velocity row is quadratic (max(0, B)^2 - A C <= 0, problem.h), so
-// a violation v lets the span peak pass its target by up to sqrt(v)/2 of
-// it: 1.6e-4 at 1e-7, over the 1e-4 margin (thesis/composition_0.8_force_1.5
-// handed back an iterate 1.00004x over LARM_JOINT0's velocity limit), 5e-6
-// at 1e-10.
-constexpr double kBestFeasibleViolation = 1e-10;
+constexpr double kRefitMuMax = 1e-3;  // mu_max of a refinement refit (SetOptions)
 
 // One constraint of a pass: a span constraint (FitProblem::constraints; the
 // interior velocity one once per sign), a torque row of a sample, a collision
@@ -296,28 +289,37 @@ class FitTnlp : public Ipopt::TNLP {
                              Ipopt::IpoptCalculatedQuantities* cq) override {
     iterations = iter;
     if (mode != Ipopt::RegularMode || !data || !cq) return true;
-    const bool feasible = cq->unscaled_curr_nlp_constraint_violation(Ipopt::NORM_MAX) <= kBestFeasibleViolation;
+    // the iterate in the TNLP's variables (IPOPT's own vector leaves fixed ones out)
+    auto* orig = dynamic_cast<Ipopt::OrigIpoptNLP*>(Ipopt::GetRawPtr(cq->GetIpoptNLP()));
+    auto* adapter = orig ? dynamic_cast<Ipopt::TNLPAdapter*>(Ipopt::GetRawPtr(orig->nlp())) : nullptr;
+    if (!adapter) return true;  // no iterate to keep: the pass runs on, never stopped
+    // the constraint values IPOPT holds for it, in the TNLP's order
+    std::vector<double> g(cons_.size());
+    adapter->ResortG(*cq->unscaled_curr_c(), *cq->unscaled_curr_d(), g.data());
+    const bool feasible = Feasible(static_cast<Index>(g.size()), g.data());
     switch (stall_.Observe(feasible, cq->unscaled_curr_f())) {
-      case StallWatch::Step::kBest: {
-        // the iterate in the TNLP's variables (IPOPT's own vector leaves fixed ones out)
-        auto* orig = dynamic_cast<Ipopt::OrigIpoptNLP*>(Ipopt::GetRawPtr(cq->GetIpoptNLP()));
-        auto* adapter = orig ? dynamic_cast<Ipopt::TNLPAdapter*>(Ipopt::GetRawPtr(orig->nlp())) : nullptr;
-        if (!adapter) return true;  // no iterate to keep: the pass runs on, never stopped
+      case StallWatch::Step::kBest:
         best_x_.resize(x_->size());
         adapter->ResortX(*data->curr()->x(), best_x_.data());
         return true;
-      }
       case StallWatch::Step::kStalled: stalled = !best_x_.empty(); return !stalled;
       default: return true;
     }
   }
 
  private:
-  // Whether constraint values g meet every row to kBestFeasibleViolation.
+  // Whether constraint values g meet every row to FeasibleRowTolerance.
   bool Feasible(Index m, const Number* g) const {
-    for (Index i = 0; i < m; ++i)
-      if (g[i] < cons_[i].lo - kBestFeasibleViolation || g[i] > cons_[i].hi + kBestFeasibleViolation) return false;
+    for (Index i = 0; i < m; ++i) {
+      const double tol = RowTolerance(cons_[i]);
+      if (g[i] < cons_[i].lo - tol || g[i] > cons_[i].hi + tol) return false;
+    }
     return true;
+  }
+
+  double RowTolerance(const Constraint& c) const {
+    return FeasibleRowTolerance(c.kind == Constraint::kCollision, c.hi < kInf ? c.hi : c.lo,
+                                p_.in.options->limit_margin);
   }
 
   // Position in hess_entries_ of each lower-triangle pair (vars[a], vars[c]),
@@ -561,6 +563,12 @@ class IpoptFit {
       o.SetNumericValue("bound_push", 1e-8);
       o.SetNumericValue("bound_frac", 1e-8);
     }
+    // A refit starts next to its optimum, where IPOPT's adaptive mu (up to
+    // mu_max_fact x the start's complementarity) held mu near 0.8 for 265
+    // iterations and drove the objective from 662 up to 970 before it came
+    // down (salsa lead at every default limit, level-1 refit: 445 iterations
+    // in the first pass; at mu_max 1e-3, 184, the objective settled by 60).
+    if (in_.warm_start) o.SetNumericValue("mu_max", kRefitMuMax);
     if (warm) {
       o.SetStringValue("warm_start_init_point", "yes");
       o.SetNumericValue("warm_start_bound_push", 1e-9);

@@ -1,17 +1,25 @@
-// When an IPOPT pass has stopped making progress: its best feasible
-// objective is below the start's, and kStallIterates feasible iterates in a
-// row have not improved on it by kStallRelativeGain x max(1, |f|).
-// IPOPT can cycle at a fixed mu: a full step off the torque limits, then
-// restoring steps back (likely because the Hessian leaves out the torque
-// rows' curvature). On the level-2 refit of the salsa lead at every default
-// limit (collision off) the best feasible objective came at iteration 164,
-// a period of 80 iterations began at 199 and ran to the 3000-iteration cap,
-// 576 s; in that trace feasible iterates that moved on, not cycling, came in
-// runs of 14. Below the start only: without that condition the rule stopped
-// a level-1 refit with the collision limit at objective 711, above the 655
-// of the level-0 spline it started from. A cold start begins at the
-// reference clamped into the angle bounds (556.8 on the salsa lead), and
-// its passes traced there ended above that, so they did not stop here.
+// When an IPOPT pass has stopped making progress, at kStallIterates
+// feasible iterates in a row that do not improve on its best feasible
+// objective by kStallRelativeGain x max(1, |f|), when either
+// - its best is below the start's objective: IPOPT can cycle at a fixed mu,
+//   a full step off the torque limits, then restoring steps back (likely
+//   because the Hessian leaves out the torque rows' curvature). On the
+//   level-2 refit of the salsa lead at every default limit (collision off)
+//   the best feasible objective came at iteration 164, a period of 80
+//   iterations began at 199 and ran to the 3000-iteration cap, 576 s; in
+//   that trace feasible iterates that moved on, not cycling, came in runs
+//   of 14. Without that condition the rule stopped a level-1 refit with the
+//   collision limit at objective 711, climbing above the 655 of the level-0
+//   spline it started from;
+// - or they stay flat, within the gain of the best: a pass that starts off
+//   its newly joined rows has no feasible start to be below. The level-1
+//   refit's second pass (salsa lead, every default limit, 1,021 torque
+//   samples) came to 478.86894 above its start at 476.59, stayed there for
+//   90 iterations, then IPOPT's restoration phase ended it
+//   Infeasible_Problem_Detected (307 iterations, 77 s).
+// A cold start begins at the reference clamped into the angle bounds (556.8
+// on the salsa lead), and its passes traced there ended above that, so they
+// did not stop here.
 #pragma once
 
 #include <algorithm>
@@ -22,7 +30,12 @@ namespace odori::fit_internal {
 class StallWatch {
  public:
   static constexpr int kStallIterates = 25;
-  static constexpr double kStallRelativeGain = 1e-9;
+  // Not 1e-9: the objective of a feasible iterate at mu = 1e-11 moves by
+  // about 1.3e-9 of itself from the finite-difference noise of the torque
+  // and collision rows, and each such move counted as a new best (level-1
+  // refit of the salsa lead at every default limit: 50 feasible iterates at
+  // 478.86786(7 +- 5e-7), then a restoration phase and 150 iterations more).
+  static constexpr double kStallRelativeGain = 1e-8;
 
   enum class Step {
     kInfeasible,  // not counted
@@ -41,11 +54,13 @@ class StallWatch {
     if (!feasible) return Step::kInfeasible;
     if (has_best_ && objective >= best_ - Gain(best_)) {
       ++stale_;
-      return stale_ >= kStallIterates && best_ < start_ - Gain(start_) ? Step::kStalled : Step::kStale;
+      flat_ = objective <= best_ + Gain(best_) ? flat_ + 1 : 0;
+      const bool below_start = best_ < start_ - Gain(start_);
+      return (stale_ >= kStallIterates && below_start) || flat_ >= kStallIterates ? Step::kStalled : Step::kStale;
     }
     has_best_ = true;
     best_ = objective;
-    stale_ = 0;
+    stale_ = flat_ = 0;
     return Step::kBest;
   }
 
@@ -58,6 +73,7 @@ class StallWatch {
   double start_ = 0.0;
   double best_ = 0.0;
   int stale_ = 0;  // feasible iterates since the best
+  int flat_ = 0;   // of them, the last in a row within the gain of the best
 };
 
 // Whether a pass that ended without success (not stalled) hands back its
@@ -66,6 +82,30 @@ class StallWatch {
 // leave a good feasible iterate for a worse one (ipopt_solver.cc).
 inline bool HandBackBestFeasible(bool has_best, bool last_feasible, double last_objective, double best_objective) {
   return has_best && !(last_feasible && last_objective < best_objective);
+}
+
+// How far past its bounds a normalized row of an iterate may be for it to
+// count as feasible for StallWatch and the hand-back of a failed pass:
+// IPOPT's own relaxation of the bounds (bound_relax_factor, 1e-8 x
+// max(1, |bound|)) and kBestFeasibleViolation. Tighter than IPOPT's
+// constr_viol_tol (1e-7): the C1 interior velocity row is quadratic
+// (max(0, B)^2 - A C <= 0, problem.h), so a violation v lets the span peak
+// pass its target by up to sqrt(v)/2 of it: 1.6e-4 at 1e-7, over the 1e-4
+// margin (thesis/composition_0.8_force_1.5 handed back an iterate 1.00004x
+// over LARM_JOINT0's velocity limit), 5e-5 at 1e-8.
+// A collision row ((d - target) / kCollisionScale) to 0.1 limit_margin: its
+// gradient is a finite difference of a distance whose closest features
+// switch, and at mu = 1e-11 IPOPT steps back and forth across its target by
+// up to 6.5e-6 (salsa lead at every default limit, level-1 refit: 70
+// iterations at the same objective to 1e-9, then a restoration phase that
+// ended Infeasible_Problem_Detected 19 units above it). The target sits
+// limit_margin x kCollisionScale (1 µm at the default) above the margin,
+// so a tenth of that short of it is still clear.
+inline constexpr double kBestFeasibleViolation = 1e-10;
+inline constexpr double kIpoptBoundRelax = 1e-8;  // IPOPT's default bound_relax_factor
+inline double FeasibleRowTolerance(bool collision_row, double bound, double limit_margin) {
+  if (collision_row) return 0.1 * limit_margin;
+  return kIpoptBoundRelax * std::max(1.0, std::abs(bound)) + kBestFeasibleViolation;
 }
 
 }  // namespace odori::fit_internal

@@ -6,7 +6,11 @@
 // first iterate observed is the start (objective 468.93 there).
 #include "fit/ipopt_stall.h"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
+
+#include "fit/collision_family.h"
 
 namespace odori::fit_internal {
 namespace {
@@ -55,8 +59,8 @@ TEST(StallWatchTest, GainsBelowTheRelativeThresholdAreStale) {
   const double f = 500.0;
   ASSERT_EQ(watch.Observe(false, 600.0), Step::kInfeasible);
   ASSERT_EQ(watch.Observe(true, f), Step::kBest);
-  // 5e-10 relative below the best: under kStallRelativeGain (1e-9 x max(1, |f|))
-  const double g = f - 5e-10 * f;
+  // half kStallRelativeGain x max(1, |f|) below the best: not a gain
+  const double g = f - 0.5 * StallWatch::kStallRelativeGain * f;
   for (int i = 1; i < StallWatch::kStallIterates; ++i) EXPECT_EQ(watch.Observe(true, g), Step::kStale) << i;
   EXPECT_EQ(watch.Observe(true, g), Step::kStalled);
   EXPECT_DOUBLE_EQ(watch.best_objective(), f);
@@ -64,7 +68,7 @@ TEST(StallWatchTest, GainsBelowTheRelativeThresholdAreStale) {
   StallWatch other;
   ASSERT_EQ(other.Observe(false, 600.0), Step::kInfeasible);
   ASSERT_EQ(other.Observe(true, f), Step::kBest);
-  EXPECT_EQ(other.Observe(true, f - 1e-8 * f), Step::kBest);
+  EXPECT_EQ(other.Observe(true, f - 2.0 * StallWatch::kStallRelativeGain * f), Step::kBest);
   // near zero the threshold is absolute (max(1, |f|)): 5e-10 is not a gain at f = 0.01
   StallWatch small;
   ASSERT_EQ(small.Observe(false, 1.0), Step::kInfeasible);
@@ -83,11 +87,13 @@ TEST(StallWatchTest, NoStallBeforeTheBestGainsOnTheStart) {
   for (int i = 1; i < StallWatch::kStallIterates; ++i) EXPECT_EQ(warm.Observe(true, 654.1), Step::kStale) << i;
   EXPECT_EQ(warm.Observe(true, 654.1), Step::kStalled);
   // a start below every feasible iterate (as a cold start, whose clamped
-  // reference breaks the limits at a lower objective) is never beaten
+  // reference breaks the limits at a lower objective) is never beaten: its
+  // feasible iterates that move on never stall (flat ones do:
+  // AFlatRunAboveAnInfeasibleStartStalls)
   StallWatch cold;
   ASSERT_EQ(cold.Observe(false, 0.0), Step::kInfeasible);
   ASSERT_EQ(cold.Observe(true, 700.0), Step::kBest);
-  for (int i = 0; i < 500; ++i) EXPECT_EQ(cold.Observe(true, 700.0), Step::kStale);
+  for (int i = 1; i <= 500; ++i) EXPECT_EQ(cold.Observe(true, 700.0 + 0.01 * (i % 7 + 1)), Step::kStale) << i;
 }
 
 TEST(HandBackBestFeasibleTest, AFailedPassKeepsItsBestUnlessItEndedFeasibleBelowIt) {
@@ -100,6 +106,66 @@ TEST(HandBackBestFeasibleTest, AFailedPassKeepsItsBestUnlessItEndedFeasibleBelow
   EXPECT_FALSE(HandBackBestFeasible(true, true, 650.0, 654.746));
   // no feasible iterate: nothing to hand back
   EXPECT_FALSE(HandBackBestFeasible(false, false, 600.0, 0.0));
+}
+
+TEST(StallWatchTest, AFlatRunAboveAnInfeasibleStartStalls) {
+  // a second pass: its start (the first pass's end) breaks newly joined
+  // torque rows at 476.59; it comes back feasible at 478.86894 and stays
+  StallWatch watch;
+  ASSERT_EQ(watch.Observe(false, 476.5873), Step::kInfeasible);
+  for (int i = 0; i < 200; ++i) ASSERT_EQ(watch.Observe(false, 480.0 - 0.005 * i), Step::kInfeasible);
+  ASSERT_EQ(watch.Observe(true, 478.868938), Step::kBest);
+  // noise of a few 1e-7 either side of the best, and infeasible iterates between
+  const double noise[] = {-1e-7, 2e-7, -3e-7, 1e-7, 0.0};
+  Step last = Step::kBest;
+  int feasible = 0;
+  for (int i = 0; i < 200 && last != Step::kStalled; ++i) {
+    if (i % 4 == 3) {
+      EXPECT_EQ(watch.Observe(false, 478.868), Step::kInfeasible);
+      continue;
+    }
+    last = watch.Observe(true, 478.868938 + noise[i % 5]);
+    ++feasible;
+  }
+  EXPECT_EQ(last, Step::kStalled);
+  EXPECT_EQ(feasible, StallWatch::kStallIterates);
+  EXPECT_DOUBLE_EQ(watch.best_objective(), 478.868938);
+}
+
+TEST(StallWatchTest, AMoveAboveTheGainRestartsTheFlatRun) {
+  StallWatch watch;
+  ASSERT_EQ(watch.Observe(false, 476.59), Step::kInfeasible);
+  ASSERT_EQ(watch.Observe(true, 478.87), Step::kBest);
+  for (int i = 1; i < StallWatch::kStallIterates; ++i) ASSERT_EQ(watch.Observe(true, 478.87), Step::kStale) << i;
+  // one iterate above best + gain: the run of flat ones starts again
+  EXPECT_EQ(watch.Observe(true, 478.87 + 1e-3), Step::kStale);
+  for (int i = 1; i < StallWatch::kStallIterates; ++i) EXPECT_EQ(watch.Observe(true, 478.87), Step::kStale) << i;
+  EXPECT_EQ(watch.Observe(true, 478.87), Step::kStalled);
+}
+
+TEST(FeasibleRowToleranceTest, ACollisionRowMayMissItsTargetByATenthOfTheMargin) {
+  // the level-1 refit's iterates stepped 6.5e-6 across the collision target
+  EXPECT_GT(FeasibleRowTolerance(true, 0.0, 1e-4), 6.5e-6);
+  EXPECT_DOUBLE_EQ(FeasibleRowTolerance(true, 0.0, 1e-4), 1e-5);
+  EXPECT_DOUBLE_EQ(FeasibleRowTolerance(true, 0.0, 1e-3), 1e-4);  // scales with the margin
+  // 0.1 limit_margin x kCollisionScale short of the target is 0.9 of the
+  // way clear of the margin (the target sits limit_margin x kCollisionScale above it)
+  const double margin = 1e-4;
+  const double miss_m = FeasibleRowTolerance(true, 0.0, margin) * kCollisionScale;
+  EXPECT_LT(miss_m, margin * kCollisionScale);
+}
+
+TEST(FeasibleRowToleranceTest, OtherRowsOnlyAsFarAsIpoptRelaxesTheirBounds) {
+  // a velocity, acceleration or torque row in [-1, 1], an interior row <= 0
+  EXPECT_DOUBLE_EQ(FeasibleRowTolerance(false, 1.0, 1e-4), 1e-8 + 1e-10);
+  EXPECT_DOUBLE_EQ(FeasibleRowTolerance(false, -1.0, 1e-4), 1e-8 + 1e-10);
+  EXPECT_DOUBLE_EQ(FeasibleRowTolerance(false, 0.0, 1e-4), 1e-8 + 1e-10);
+  // the margin does not loosen them: an interior row's violation v moves the
+  // peak by up to sqrt(v)/2 of the target, 5e-5 here, inside the 1e-4 margin
+  EXPECT_DOUBLE_EQ(FeasibleRowTolerance(false, 0.0, 0.1), FeasibleRowTolerance(false, 0.0, 1e-4));
+  EXPECT_LT(0.5 * std::sqrt(FeasibleRowTolerance(false, 0.0, 1e-4)), 1e-4);
+  // 6.5e-6 past a torque row is not feasible
+  EXPECT_LT(FeasibleRowTolerance(false, 1.0, 1e-4), 6.5e-6);
 }
 
 }  // namespace
