@@ -248,8 +248,7 @@ SolverKind RefitSolverFor(const FitOptions& options, RefineOptions::RefitSolver 
     case RefineOptions::RefitSolver::kAuto:
       break;
   }
-  // IPOPT's refits with the collision rows did not end (RefineOptions)
-  return options.limits.collision_margin_m ? SolverKind::kAlm : options.solver;
+  return options.solver;  // the winner of each case (RefineOptions::RefitSolver)
 }
 
 RefineResult Refine(const JointTrajectory& reference, const HandTargets* hands, const RobotModel& robot,

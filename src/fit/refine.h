@@ -18,12 +18,12 @@ struct RefineOptions {
   bool density = true;                 // refine.density: run the density detector
   int min_window_control_points = 6;   // refine.min_window_control_points (thesis 5.6)
   // refine.refit_solver: who re-fits the windows of an alm or ipopt fit.
-  //  kAuto: the winner for the case (RefitSolverFor): the fit's own solver,
-  //    except that an ipopt fit with the collision limit refits with alm.
-  //    With collision rows IPOPT's refits did not end (salsa lead, every
-  //    default limit: level 1 ran 1,373 iterations to a stall, then 315 to
-  //    Infeasible_Problem_Detected, 173 s; level 2's first pass 671, 142 s),
-  //    where alm + blend passes certified (refinement 51 + 49 s).
+  //  kAuto: the winner for the case (RefitSolverFor): the fit's own solver.
+  //    With the collision limit too: since IPOPT's refits end there
+  //    (ipopt_solver.cc RowTolerance, ipopt_stall.h), the salsa lead at
+  //    every default limit refines to RMS 0.0986 rad with torque optimized,
+  //    against 0.1115 by alm + blend (360 s against 183 s; odori run
+  //    --no-render, 2026-12-21): a squared error 28% higher is no winner at 2x.
   //  kAlm: alm without torque, blended back (its torque refits did not
   //    converge at T/4), after either fit.
   //  kIpopt: ipopt with torque optimized, after either fit (slower, lower

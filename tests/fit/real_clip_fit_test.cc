@@ -1,12 +1,14 @@
 // The alm fit on a real clip (../shared/mocap): the configurations of the
 // thesis experiments converge and are certified, and refinement helps.
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "fit/certificate.h"
 #include "fit/fit.h"
 #include "fit/refine.h"
 #include "fit_test_util.h"
@@ -156,6 +158,37 @@ TEST(RealClipFitTest, BothRefinementLevelsLowerTheSalsaErrorWithTorqueLimits) {
     rms = level.rms_error_after_rad;
   }
   EXPECT_TRUE(refined.fit.certificate.all_met) << ::testing::PrintToString(refined.fit.certificate.violations);
+  EXPECT_TRUE(refined.fit.infeasible.empty());
+}
+
+TEST(RealClipFitTest, IpoptRefitsOptimizeTorqueBesideTheCollisionRows) {
+  // every default limit (torque 0.9, collision 1 cm) on the first 3 s of the
+  // salsa lead, CI's --quick window: the auto refits are ipopt's, both
+  // levels are kept with torque held by the refit itself (nothing blended
+  // back), and every limit is certified, collision included
+  JointTrajectory clip = SalsaLead();
+  clip.angles = SalsaLead().angles.topRows(static_cast<int>(std::lround(3.0 * clip.rate_hz)) + 1);
+  MujocoInverseDynamics dyn(Hrp2());
+  const FitOptions options;  // ipopt, every default limit
+  ASSERT_EQ(options.solver, SolverKind::kIpopt);
+  ASSERT_TRUE(options.limits.collision_margin_m.has_value());
+  const FitResult base = FitTrajectory(clip, nullptr, Hrp2(), dyn, options);
+  ASSERT_TRUE(base.certificate.all_met) << ::testing::PrintToString(base.certificate.violations);
+  const RefineOptions refine;  // two levels, auto refits
+  ASSERT_EQ(RefitSolverFor(options, refine.refit_solver), SolverKind::kIpopt);
+  const RefineResult refined = Refine(clip, nullptr, Hrp2(), dyn, options, refine, base);
+  ASSERT_EQ(refined.levels.size(), 2u);
+  double rms = base.stats.rms_error_rad;
+  for (const RefineLevel& level : refined.levels) {
+    EXPECT_TRUE(level.accepted) << "level " << level.level << ": " << level.note;
+    EXPECT_EQ(level.note, "") << "level " << level.level;  // no limit broken, so no blend
+    EXPECT_LT(level.rms_error_after_rad, rms) << "level " << level.level;
+    rms = level.rms_error_after_rad;
+  }
+  EXPECT_THAT(refined.fit.stats.message, ::testing::Not(::testing::HasSubstr("Infeasible")));
+  EXPECT_TRUE(refined.fit.certificate.all_met) << ::testing::PrintToString(refined.fit.certificate.violations);
+  EXPECT_TRUE(refined.fit.certificate.collision.enabled);
+  EXPECT_TRUE(refined.fit.certificate.collision.met) << refined.fit.certificate.collision.pair;
   EXPECT_TRUE(refined.fit.infeasible.empty());
 }
 

@@ -397,9 +397,9 @@ TEST(RefineIpoptTest, IpoptRefitsOptimizeTorqueWithoutBlending) {
   EXPECT_GT(torque, 0.99);  // the torque limit binds
 }
 
-// auto is the winner case by case: the fit's solver, but alm after an ipopt
-// fit with the collision limit; alm and ipopt override it; thesis keeps its
-// own projection whatever is asked.
+// auto is the winner case by case: the fit's solver, with or without the
+// collision limit; alm and ipopt override it; thesis keeps its own
+// projection whatever is asked.
 TEST(RefineIpoptTest, RefitSolverForPicksTheWinnerOfEachCase) {
   using Refit = RefineOptions::RefitSolver;
   constexpr SolverKind kAlm = SolverKind::kAlm, kIpopt = SolverKind::kIpopt, kThesis = SolverKind::kThesis;
@@ -410,9 +410,10 @@ TEST(RefineIpoptTest, RefitSolverForPicksTheWinnerOfEachCase) {
     SolverKind expected;
   };
   const Case cases[] = {
-      {kIpopt, true, Refit::kAuto, kAlm},     {kIpopt, true, Refit::kIpopt, kIpopt},
+      {kIpopt, true, Refit::kAuto, kIpopt},   {kIpopt, true, Refit::kIpopt, kIpopt},
       {kIpopt, false, Refit::kAuto, kIpopt},  {kIpopt, false, Refit::kAlm, kAlm},
       {kAlm, true, Refit::kAuto, kAlm},       {kAlm, false, Refit::kAuto, kAlm},
+      {kIpopt, true, Refit::kAlm, kAlm},
       {kAlm, false, Refit::kIpopt, kIpopt},   {kThesis, false, Refit::kAlm, kThesis},
       {kThesis, true, Refit::kIpopt, kThesis},
   };
