@@ -8,11 +8,10 @@ description: >-
   checks), two refinement levels and the self-collision limit (1 cm margin, set
   here explicitly as the demo's point), then the servo replay with the 2%-of-range
   stop and the self-contact stop. Expected pass, measured on the full clip (odori
-  run --no-render, 2026-12-21, default solver ipopt with alm refits): every limit
-  certified, RMS 0.0338 -> 0.0239 -> 0.0209 rad (both levels kept, level 2's alm
-  refit blended back where it broke torque limits), the closest pair is the two
-  palms at 10.0 mm at 6.415 s, no contact in the replay, every joint at most 0.35
-  of its stop threshold (RARM_JOINT2). With --set
+  run --no-render, 2026-12-21, default solver ipopt, ipopt refits): every limit
+  certified, RMS 0.0338 -> 0.0239 -> 0.0208 rad (both levels kept), the closest
+  pair is the two palms at 10.0 mm at 6.415 s, no contact in the replay, every
+  joint at most 0.35 of its stop threshold (RARM_JOINT2). With --set
   fit.limits.collision.margin_m=null (alm, 2026-12-17) the replay stops at a
   self-contact RARM_LINK5-LARM_LINK5 at 6.41 s (the right finger goes into the
   left palm).

@@ -7,8 +7,9 @@ description: >-
   Every default limit (angle 5 deg buffer, velocity 1.0x exact, torque 0.9x at every sample,
   self-collision 1 cm) with two refinement levels on the Bandai dance: the configuration a user
   would ship, on a 30 Hz clip of another skeleton dialect. Expected pass. On the full 20 s window
-  (odori run --no-render, 2026-12-21, default solver ipopt with alm refits; not CI) every limit is
-  certified, the closest pair waist|LARM_finger at 10.0 mm (11.86 s), RMS 0.3133 rad (level 0, not
+  with the default ipopt refits the run did not finish: stopped after 47 min, still refining (odori
+  run --no-render, 2026-12-21, two runs at a time). With --set refine.refit_solver=alm (odori run
+  --no-render, 2026-12-21, ipopt fit, alm refits; not CI) every limit is certified, the closest pair waist|LARM_finger at 10.0 mm (11.86 s), RMS 0.3133 rad (level 0, not
   converged: IPOPT ended Infeasible_Problem_Detected after 2 passes and kept its best feasible
   iterate) -> 0.3074 (level 1) -> 0.3051 (level 2), both levels kept, their alm refits blended back
   where they broke torque and velocity limits, and the replay completes with no contact, every joint

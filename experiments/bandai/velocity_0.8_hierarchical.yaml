@@ -9,10 +9,10 @@ description: >-
   2026-12-17, solver alm, with odori's default self-collision limit, 1 cm): both levels are kept
   (RMS 0.232 -> 0.209 -> 0.202 rad), and at t = 2.835 s the right shoulder pitch (RARM_JOINT0)
   passes its 2%-of-range stop (0.0864 > 0.0838 rad): without a force limit its servo saturates. On
-  the full 20 s window (odori run --no-render, 2026-12-21, default solver ipopt with alm refits) it
-  fails too: RMS 0.3280 rad (level 0: 0.3343; level 1 rejected: the RMS rose to 0.3444, level 2
-  kept), certificate met, closest pair belly|LARM_palm at 10.0 mm, and the replay stops at
-  LARM_JOINT0 (tracking error, 1.083 of its threshold) at 2.835 s.
+  the full 20 s window (odori run --no-render, 2026-12-21, default solver ipopt, ipopt refits) it
+  fails too: RMS 0.3197 rad (level 0: 0.3343; level 1 kept, level 2 kept), certificate met, closest
+  pair waist|LARM_palm at 10.0 mm, and the replay stops at LARM_JOINT4 (tracking error, 1.015 of
+  its threshold) at 2.455 s.
 expect: fail
 motion:
   source: ../../../shared/mocap/bandai1_dance-short_normal_001.bvh

@@ -7,10 +7,10 @@ description: >-
   robot only 0.7 could be used: at 0.8 the servo stopped at right JOINT3 with an instantaneous force
   above 2x its limit. Here the replay decides; compare replay.torque_ratio and the stop. Expected
   fail: without a force limit the replay stops (thesis fig. 6.4). Measured on the full clip (odori
-  run --no-render, 2026-12-21, default solver ipopt with alm refits, with odori's default
-  self-collision limit, 1 cm): fail, RMS 0.1109 rad (level 0: 0.1266; level 1 kept, level 2
-  rejected: the RMS rose to 0.1143), certificate met, closest pair chest|LARM_wrist at 10.0 mm; the
-  replay stops at CHEST_JOINT0 (tracking error, 1.002 of its threshold) at 1.810 s.
+  run --no-render, 2026-12-21, default solver ipopt, ipopt refits, with odori's default
+  self-collision limit, 1 cm): fail, RMS 0.1049 rad (level 0: 0.1266; level 1 kept, level 2 kept),
+  certificate met, closest pair chest|LARM_wrist at 10.0 mm; the replay stops at LARM_JOINT0
+  (tracking error, 1.013 of its threshold) at 0.660 s.
 expect: fail
 motion:
   source: ../../../shared/mocap/cmu_60_12_salsa_lead.bvh
