@@ -112,7 +112,7 @@ TEST_F(SummaryJsonTest, HasTheContractNames) {
   EXPECT_EQ(j["verdict"], "pass");
   EXPECT_TRUE(j["reasons"].is_array());
   EXPECT_EQ(j["fit"]["solver"], "ipopt");  // the default
-  EXPECT_EQ(j["refine"]["refit_solver"], "alm");  // auto after an ipopt fit with the collision limit
+  EXPECT_EQ(j["refine"]["refit_solver"], "ipopt");  // auto: the fit's own solver, collision or not
   EXPECT_TRUE(j["fit"]["rms_error_rad"].is_number());
   EXPECT_TRUE(j["fit"]["max_error_rad"].is_number());
   EXPECT_EQ(j["limits"]["RARM_JOINT0"]["angle"], 0.5);
