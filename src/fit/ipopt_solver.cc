@@ -567,7 +567,8 @@ class IpoptFit {
     // mu_max_fact x the start's complementarity) held mu near 0.8 for 265
     // iterations and drove the objective from 662 up to 970 before it came
     // down (salsa lead at every default limit, level-1 refit: 445 iterations
-    // in the first pass; at mu_max 1e-3, 184, the objective settled by 60).
+    // in the first pass; with mu_max 1e-3 on every pass, through
+    // ODORI_IPOPT_OPTIONS, 184, the objective settled by 60).
     if (in_.warm_start) o.SetNumericValue("mu_max", kRefitMuMax);
     if (warm) {
       o.SetStringValue("warm_start_init_point", "yes");

@@ -18,8 +18,10 @@
 //   90 iterations, then IPOPT's restoration phase ended it
 //   Infeasible_Problem_Detected (307 iterations, 77 s).
 // A cold start begins at the reference clamped into the angle bounds (556.8
-// on the salsa lead), and its passes traced there ended above that, so they
-// did not stop here.
+// on the salsa lead) and its passes end above that, so only the flat rule
+// can stop them (the lead's level-0 second pass at every default limit:
+// Stalled_At_Best_Feasible after 76 iterations, 3e-6 above where it had
+// converged after 78).
 #pragma once
 
 #include <algorithm>
