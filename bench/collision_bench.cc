@@ -2,7 +2,8 @@
 // default limit (angle, velocity 1.0, torque 1.0) with the collision margin at
 // 1 cm against off, side by side in one run, on the five clips of
 // ../shared/mocap as their experiments cut them (and the salsa lead's first
-// 4 s). Counters: RMS error, min self-distance along the fit, rounds.
+// 4 s). Counters: RMS error, min self-distance along the fit, rounds. And
+// the certificate alone with and without its self-collision check.
 //
 // Run from the repository root (clips are read as ../shared/mocap/...):
 //   build/bench/collision_bench --benchmark_counters_tabular=true
@@ -63,6 +64,35 @@ constexpr char kFollow[] = "../shared/mocap/cmu_61_12_salsa_follow.bvh";
 constexpr char kByebye[] = "../shared/mocap/bandai1_byebye_happy_001.bvh";
 constexpr char kRaiseHands[] = "../shared/mocap/bandai2_raise-up-both-hands_active_001.bvh";
 constexpr char kDance[] = "../shared/mocap/bandai1_dance-short_normal_001.bvh";
+
+// The certificate alone (CertifySpline) of the lead, looped to `duration_s`
+// (0: the clip), fitted by `solver` at every default limit (none: the
+// least-squares spline, deep in self-contact), with the self-collision check
+// or without: what every fit, level and blend pays.
+void BM_Certify(benchmark::State& state, double duration_s, SolverKind solver, bool collision) {
+  const JointTrajectory& ref = bench::LoopedClip(kLead, duration_s);
+  FitOptions options;  // every default limit
+  options.solver = solver;
+  MujocoInverseDynamics dynamics(Robot(), 0.001);
+  const FitResult fit = FitTrajectory(ref, nullptr, Robot(), dynamics, options);
+  Certificate cert;
+  for (auto _ : state) {
+    cert = CertifySpline(fit.spline, Robot(), dynamics, options.limits, ref.rate_hz, collision);
+    benchmark::DoNotOptimize(cert.all_met);
+  }
+  state.counters["clip_s"] = ref.duration_s();
+  state.counters["pairs_near"] = static_cast<double>(cert.collision.pairs.size());
+  state.counters["min_dist_mm"] = 1000.0 * cert.collision.min_distance_m;
+  state.counters["between_mm"] = 1000.0 * cert.collision.between_samples_bound_m;
+}
+
+#define ODORI_CERTIFY_PAIR(name, duration, solver)                                                          \
+  BENCHMARK_CAPTURE(BM_Certify, name##_no_collision, duration, solver, false)->Unit(benchmark::kMillisecond); \
+  BENCHMARK_CAPTURE(BM_Certify, name##_collision, duration, solver, true)->Unit(benchmark::kMillisecond)
+
+ODORI_CERTIFY_PAIR(lead_14s_least_squares, 0.0, SolverKind::kNone);
+ODORI_CERTIFY_PAIR(lead_60s_least_squares, 60.0, SolverKind::kNone);
+ODORI_CERTIFY_PAIR(lead_14s_ipopt_fit, 0.0, SolverKind::kIpopt);
 
 // each clip as its experiment cuts it, off against a 1 cm margin, side by side
 #define ODORI_CLIP_PAIR(name, path, trim, duration)                                                       \

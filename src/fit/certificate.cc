@@ -24,12 +24,15 @@ constexpr double kFinestBisection = 1e-4;  // [s]: the between-samples bound sto
 
 // A lower bound on pair p's distance over [a, b], given d at both ends and L
 // bounding |dd/dt| on it: d >= (d_a + d_b - L (b - a)) / 2 (Lipschitz). Where
-// that cannot exclude a contact (< 0), the interval is bisected, the spline
-// evaluated at the midpoint, down to kFinestBisection.
+// that cannot exclude a contact (< 0) but could (neither end is in contact),
+// the interval is bisected, the spline evaluated at the midpoint, down to
+// kFinestBisection. An end in contact is a contact whatever the bisection
+// finds: bisecting those took 0.95 of the 1.05 s the salsa lead's
+// least-squares spline took to certify (bench/collision_bench BM_Certify).
 double BetweenBound(const CubicSpline& spline, const std::vector<int>& robot_index, SelfCollision& collision,
                     int p, double lipschitz, double a, double b, double da, double db, Eigen::VectorXd& q) {
   const double bound = 0.5 * (da + db - lipschitz * (b - a));
-  if (bound >= 0.0 || b - a <= kFinestBisection) return bound;
+  if (bound >= 0.0 || b - a <= kFinestBisection || da < 0.0 || db < 0.0) return bound;
   const double m = 0.5 * (a + b);
   for (int j = 0; j < spline.num_joints(); ++j) q[robot_index[j]] = spline.Value(j, m);
   const std::vector<int> only{p};

@@ -1,9 +1,14 @@
 #include "fit/certificate.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "fit/fit.h"
 #include "fit_test_util.h"
+#include "motion/retarget.h"
 #include "robot/mujoco_inverse_dynamics.h"
 
 namespace odori {
@@ -99,6 +104,43 @@ TEST(CertifySplineTest, TorqueIsInverseDynamicsAtEverySample) {
   EXPECT_EQ(cert.violations.back().subject, "RARM_JOINT0");
   EXPECT_EQ(cert.violations.back().kind, LimitKind::kTorque);
   EXPECT_EQ(cert.violations.back().peak, cert.joints[0].torque.peak);
+}
+
+// The salsa lead's least-squares spline over its first 2 s, hands on the
+// hips inside the waist: the pairs in contact at their samples are contacts
+// (not bisected between them: their bound is the Lipschitz one, below the
+// sampled minimum), and the pairs that stay clear are proven so between the
+// samples.
+TEST(CertifySplineTest, APairInContactAtItsSamplesIsAContact) {
+  RetargetOptions retarget;
+  retarget.trim_start_s = 0.05;  // the CMU lead-in frames (mocap README)
+  JointTrajectory ref = RetargetFile("../shared/mocap/cmu_60_12_salsa_lead.bvh", Hrp2(), retarget).trajectory;
+  ref.angles = Eigen::MatrixXd(ref.angles.topRows(static_cast<int>(2.0 * ref.rate_hz) + 1));
+  FitOptions options;
+  options.solver = SolverKind::kNone;
+  MujocoInverseDynamics dyn(Hrp2());
+  const FitResult fit = FitTrajectory(ref, nullptr, Hrp2(), dyn, options);
+  const Certificate cert = CertifySpline(fit.spline, Hrp2(), dyn, options.limits, ref.rate_hz);
+  ASSERT_TRUE(cert.collision.enabled);
+  EXPECT_FALSE(cert.collision.met);
+  int contacts = 0, clear = 0;
+  for (const PairCheck& pc : cert.collision.pairs) {
+    EXPECT_LE(pc.between_samples_bound_m, pc.min_distance_m) << pc.pair;
+    if (pc.min_distance_m < 0.0) {
+      ++contacts;
+      EXPECT_FALSE(pc.met) << pc.pair;
+      EXPECT_LT(pc.between_samples_bound_m, pc.min_distance_m) << pc.pair;
+      const bool reported = std::any_of(cert.violations.begin(), cert.violations.end(), [&](const Violation& v) {
+        return v.subject == pc.pair && v.kind == LimitKind::kCollision && v.peak == pc.min_distance_m;
+      });
+      EXPECT_TRUE(reported) << pc.pair;
+    } else if (pc.met) {
+      ++clear;
+      EXPECT_GE(pc.between_samples_bound_m, 0.0) << pc.pair;
+    }
+  }
+  EXPECT_GT(contacts, 0);
+  EXPECT_GT(clear, 0);
 }
 
 TEST(CertifySplineTest, UnknownJointIsAnError) {
