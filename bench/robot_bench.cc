@@ -63,6 +63,30 @@ void BM_ComputeWithDerivatives(benchmark::State& state) {
 }
 BENCHMARK(BM_ComputeWithDerivatives)->Arg(0)->Arg(1)->ArgName("generic");
 
+// the same over one arm's 7 joints (an ipopt refit's torque sample of an arm
+// window): the MuJoCo override vs the generic default
+void BM_ComputeWithColumnDerivatives(benchmark::State& state) {
+  MujocoInverseDynamics dynamics(Robot());
+  const auto q = RandomVectors(0, true, 1), qd = RandomVectors(3, false, 2), qdd = RandomVectors(20, false, 3);
+  std::vector<int> arm;
+  for (int i = 0; i < Robot().num_joints(); ++i)
+    if (Robot().joints()[i].name.rfind("RARM_", 0) == 0) arm.push_back(i);
+  Eigen::VectorXd tau;
+  Eigen::MatrixXd dq, dqd;
+  int k = 0;
+  for (auto _ : state) {
+    if (state.range(0) == 0) {
+      dynamics.ComputeWithColumnDerivatives(q[k], qd[k], qdd[k], arm, &tau, &dq, &dqd);
+    } else {
+      dynamics.InverseDynamics::ComputeWithColumnDerivatives(q[k], qd[k], qdd[k], arm, &tau, &dq, &dqd);
+    }
+    benchmark::DoNotOptimize(dq.data());
+    k = (k + 1) % kStates;
+  }
+  state.counters["columns"] = static_cast<double>(arm.size());
+}
+BENCHMARK(BM_ComputeWithColumnDerivatives)->Arg(0)->Arg(1)->ArgName("generic");
+
 void BM_MassMatrix(benchmark::State& state) {
   MujocoInverseDynamics dynamics(Robot());
   const auto q = RandomVectors(0, true, 1);

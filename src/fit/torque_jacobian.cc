@@ -36,25 +36,12 @@ void TorqueAndPartials(InverseDynamics& dynamics, const Eigen::VectorXd& q, cons
 void TorqueAndPartialsOfColumns(InverseDynamics& dynamics, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                 const Eigen::VectorXd& qdd, const std::vector<int>& columns, Eigen::VectorXd* tau,
                                 Eigen::MatrixXd* dtau_dq, Eigen::MatrixXd* dtau_dqd, Eigen::MatrixXd* mass) {
-  const int nc = static_cast<int>(columns.size());
-  const Eigen::VectorXd tau0 = dynamics.Compute(q, qd, qdd);
-  const int n = static_cast<int>(tau0.size());
-  dtau_dq->resize(n, nc);
-  dtau_dqd->resize(n, nc);
-  Eigen::VectorXd shifted_q = q, shifted_qd = qd;
-  for (int c = 0; c < nc; ++c) {
-    const int i = columns[c];
-    shifted_qd[i] = qd[i] + kTorqueFdStep;
-    dtau_dqd->col(c) = (dynamics.Compute(q, shifted_qd, qdd) - tau0) / kTorqueFdStep;
-    shifted_qd[i] = qd[i];
-    shifted_q[i] = q[i] + kTorqueFdStep;
-    dtau_dq->col(c) = (dynamics.Compute(shifted_q, qd, qdd) - tau0) / kTorqueFdStep;
-    shifted_q[i] = q[i];
-  }
+  Eigen::VectorXd tau0;
+  dynamics.ComputeWithColumnDerivatives(q, qd, qdd, columns, &tau0, dtau_dq, dtau_dqd, kTorqueFdStep);
   if (tau) *tau = tau0;
   const Eigen::MatrixXd m = dynamics.MassMatrix(q);
-  mass->resize(m.rows(), nc);
-  for (int c = 0; c < nc; ++c) mass->col(c) = m.col(columns[c]);
+  mass->resize(m.rows(), static_cast<Eigen::Index>(columns.size()));
+  for (size_t c = 0; c < columns.size(); ++c) mass->col(static_cast<Eigen::Index>(c)) = m.col(columns[c]);
 }
 
 Eigen::MatrixXd ChainRuleJacobian(const Eigen::MatrixXd& dtau_dq, const Eigen::MatrixXd& dtau_dqd,

@@ -28,11 +28,10 @@ void TorqueAndPartials(InverseDynamics& dynamics, const Eigen::VectorXd& q, cons
                        Eigen::MatrixXd* dtau_dq, Eigen::MatrixXd* dtau_dqd, Eigen::MatrixXd* mass);
 
 // As TorqueAndPartials, but the finite differences only over `columns`
-// (2 columns.size() + 1 inverse dynamics calls instead of about 2n: every
-// velocity column is a full call here, InverseDynamics::ComputeWithDerivatives
-// skips the position stage for them). Cheaper when few joints have unknowns
-// at a sample (refinement windows); results differ from TorqueAndPartials in
-// the finite-difference rounding only, so alm keeps TorqueAndPartials.
+// (InverseDynamics::ComputeWithColumnDerivatives: columns.size() + 1 full
+// inverse dynamics calls and as many velocity-stage ones, instead of n + 1
+// and n). Cheaper when few joints have unknowns at a sample (refinement
+// windows, an arm's torque rows); alm keeps TorqueAndPartials.
 void TorqueAndPartialsOfColumns(InverseDynamics& dynamics, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                 const Eigen::VectorXd& qdd, const std::vector<int>& columns, Eigen::VectorXd* tau,
                                 Eigen::MatrixXd* dtau_dq, Eigen::MatrixXd* dtau_dqd, Eigen::MatrixXd* mass);

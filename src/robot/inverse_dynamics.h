@@ -4,6 +4,7 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -51,6 +52,29 @@ class InverseDynamics {
       shifted[i] += step;
       dtau_dqd->col(i) = (Compute(q, shifted, qdd) - *tau) / step;
       shifted[i] = qd[i];
+    }
+  }
+
+  // As ComputeWithDerivatives over the joints in `columns` only: column c of
+  // *dtau_dq and *dtau_dqd is that of joint columns[c] (n x columns.size()).
+  // This default calls Compute 2 columns.size() + 1 times.
+  virtual void ComputeWithColumnDerivatives(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                            const Eigen::VectorXd& qdd, const std::vector<int>& columns,
+                                            Eigen::VectorXd* tau, Eigen::MatrixXd* dtau_dq,
+                                            Eigen::MatrixXd* dtau_dqd, double step = kDefaultDerivativeStep) {
+    const int nc = static_cast<int>(columns.size());
+    *tau = Compute(q, qd, qdd);
+    dtau_dq->resize(tau->size(), nc);
+    dtau_dqd->resize(tau->size(), nc);
+    Eigen::VectorXd shifted_q = q, shifted_qd = qd;
+    for (int c = 0; c < nc; ++c) {
+      const int i = columns[c];
+      shifted_qd[i] = qd[i] + step;
+      dtau_dqd->col(c) = (Compute(q, shifted_qd, qdd) - *tau) / step;
+      shifted_qd[i] = qd[i];
+      shifted_q[i] = q[i] + step;
+      dtau_dq->col(c) = (Compute(shifted_q, qd, qdd) - *tau) / step;
+      shifted_q[i] = q[i];
     }
   }
 };

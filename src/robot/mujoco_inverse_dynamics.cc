@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <mujoco/mujoco.h>
 
@@ -116,37 +117,47 @@ void MujocoInverseDynamics::ComputeWithDerivatives(const Eigen::VectorXd& q, con
                                                    const Eigen::VectorXd& qdd, Eigen::VectorXd* tau,
                                                    Eigen::MatrixXd* dtau_dq, Eigen::MatrixXd* dtau_dqd,
                                                    double step) {
+  std::vector<int> all(robot_.num_joints());
+  for (int i = 0; i < robot_.num_joints(); ++i) all[i] = i;
+  ComputeWithColumnDerivatives(q, qd, qdd, all, tau, dtau_dq, dtau_dqd, step);
+}
+
+void MujocoInverseDynamics::ComputeWithColumnDerivatives(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                                         const Eigen::VectorXd& qdd, const std::vector<int>& columns,
+                                                         Eigen::VectorXd* tau, Eigen::MatrixXd* dtau_dq,
+                                                         Eigen::MatrixXd* dtau_dqd, double step) {
   const mjModel* m = model_.get();
   const auto& joints = robot_.joints();
   const int n = robot_.num_joints();
+  const int nc = static_cast<int>(columns.size());
   auto read_tau = [&](Eigen::VectorXd* out) {
     for (int i = 0; i < n; ++i) (*out)[i] = data_->qfrc_inverse[joints[i].dof_adr];
   };
 
   // nominal torque; leaves the position stage of q in data_
   *tau = Compute(q, qd, qdd);
-  dtau_dq->resize(n, n);
-  dtau_dqd->resize(n, n);
+  dtau_dq->resize(n, nc);
+  dtau_dqd->resize(n, nc);
   Eigen::VectorXd shifted(n);
 
   // velocity columns: position-dependent quantities are unchanged
-  for (int i = 0; i < n; ++i) {
-    const int dof = joints[i].dof_adr;
-    data_->qvel[dof] = qd[i] + step;
+  for (int c = 0; c < nc; ++c) {
+    const int dof = joints[columns[c]].dof_adr;
+    data_->qvel[dof] = qd[columns[c]] + step;
     mj_inverseSkip(m, data_, mjSTAGE_POS, 1);
     read_tau(&shifted);
-    dtau_dqd->col(i) = (shifted - *tau) / step;
-    data_->qvel[dof] = qd[i];
+    dtau_dqd->col(c) = (shifted - *tau) / step;
+    data_->qvel[dof] = qd[columns[c]];
   }
 
   // position columns: full inverse dynamics at each shifted angle
-  for (int i = 0; i < n; ++i) {
-    const int adr = joints[i].qpos_adr;
-    data_->qpos[adr] = q[i] + step;
+  for (int c = 0; c < nc; ++c) {
+    const int adr = joints[columns[c]].qpos_adr;
+    data_->qpos[adr] = q[columns[c]] + step;
     mj_inverse(m, data_);
     read_tau(&shifted);
-    dtau_dq->col(i) = (shifted - *tau) / step;
-    data_->qpos[adr] = q[i];
+    dtau_dq->col(c) = (shifted - *tau) / step;
+    data_->qpos[adr] = q[columns[c]];
   }
 }
 

@@ -44,6 +44,12 @@ class MujocoInverseDynamics : public InverseDynamics {
                               const Eigen::VectorXd& qdd, Eigen::VectorXd* tau,
                               Eigen::MatrixXd* dtau_dq, Eigen::MatrixXd* dtau_dqd,
                               double step = kDefaultDerivativeStep) override;
+  // Likewise over `columns`: columns.size() + 1 full calls and
+  // columns.size() velocity-stage ones.
+  void ComputeWithColumnDerivatives(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                    const Eigen::VectorXd& qdd, const std::vector<int>& columns,
+                                    Eigen::VectorXd* tau, Eigen::MatrixXd* dtau_dq, Eigen::MatrixXd* dtau_dqd,
+                                    double step = kDefaultDerivativeStep) override;
 
  private:
   MujocoInverseDynamics(const RobotModel& robot, std::shared_ptr<const mjModel> model);

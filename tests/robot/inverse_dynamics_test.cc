@@ -270,6 +270,33 @@ TEST_F(InverseDynamicsTest, FastDerivativesEqualTheGenericFiniteDifferences) {
   }
 }
 
+// A subset of the columns, in any order: the same columns as the full
+// derivatives (the same calls, bit for bit) and as the generic default.
+TEST_F(InverseDynamicsTest, ColumnDerivativesAreTheFullOnesColumns) {
+  std::mt19937 rng(23);
+  const std::vector<int> columns = {robot_.JointIndex("LARM_JOINT3"), robot_.JointIndex("CHEST_JOINT0"),
+                                    robot_.JointIndex("RARM_JOINT1")};
+  for (int trial = 0; trial < 3; ++trial) {
+    const State s = RandomState(robot_, rng);
+    Eigen::VectorXd tau, tau_columns, tau_generic;
+    Eigen::MatrixXd dq, dqd, dq_c, dqd_c, dq_generic, dqd_generic;
+    dynamics_.ComputeWithDerivatives(s.q, s.qd, s.qdd, &tau, &dq, &dqd);
+    dynamics_.ComputeWithColumnDerivatives(s.q, s.qd, s.qdd, columns, &tau_columns, &dq_c, &dqd_c);
+    dynamics_.InverseDynamics::ComputeWithColumnDerivatives(s.q, s.qd, s.qdd, columns, &tau_generic, &dq_generic,
+                                                            &dqd_generic);
+    EXPECT_EQ(tau_columns, tau);
+    EXPECT_EQ(tau_generic, tau);
+    ASSERT_EQ(dq_c.cols(), 3);
+    ASSERT_EQ(dqd_generic.cols(), 3);
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_EQ(dq_c.col(c), dq.col(columns[c])) << c;
+      EXPECT_EQ(dqd_c.col(c), dqd.col(columns[c])) << c;
+      EXPECT_LT((dq_generic.col(c) - dq_c.col(c)).cwiseAbs().maxCoeff(), kDerivativeRoundingTolerance) << c;
+      EXPECT_LT((dqd_generic.col(c) - dqd_c.col(c)).cwiseAbs().maxCoeff(), kDerivativeRoundingTolerance) << c;
+    }
+  }
+}
+
 TEST_F(InverseDynamicsTest, DerivativesMatchCentralDifferences) {
   std::mt19937 rng(19);
   const State s = RandomState(robot_, rng);
