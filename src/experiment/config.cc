@@ -452,9 +452,11 @@ const std::vector<Field>& Fields() {
     v.push_back(EnumField<RefineOptions::RefitSolver>(
         "refine.refit_solver", [](auto& c) -> auto& { return c.refine.refit_solver; },
         {{"auto", RefineOptions::RefitSolver::kAuto}, {"alm", RefineOptions::RefitSolver::kAlm}, {"ipopt", RefineOptions::RefitSolver::kIpopt}},
-        "who re-fits the windows of an alm or ipopt fit: auto = the fit's solver, but alm after an ipopt fit with the "
-        "collision limit (ipopt's refits there did not end), alm = alm without torque, torque blended back, ipopt = "
-        "ipopt with torque optimized"));
+        "who re-fits the windows of an alm or ipopt fit: auto = the fit's solver, alm = alm without torque, torque "
+        "blended back, ipopt = ipopt with torque optimized"));
+    v.push_back(IntField("refine.refit_iterations", [](auto& c) -> auto& { return c.refine.refit_iterations; }, 1,
+                         100000, "IPOPT iterations an ipopt refit may take over all its passes; what it leaves "
+                                 "broken is blended back"));
     v.push_back(DoubleField("replay.physics_dt_s", [](auto& c) -> auto& { return c.replay.physics_dt_s; }, Positive(0.005),
                             "MuJoCo physics time step [s]"));
     v.push_back(EnumField<CommandInterpolation>(

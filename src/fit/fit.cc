@@ -121,6 +121,7 @@ FitResult FitTrajectory(const JointTrajectory& reference, const HandTargets* han
     input.options = &options;
     input.enforce_limits = enforced;
     input.warm_start = start != nullptr;
+    input.iteration_budget = start ? start->ipopt_iterations : 0;
     fit_internal::SolverOutput out = options.solver == SolverKind::kIpopt
                                          ? fit_internal::SolveIpopt(input, layout, layout.StartValues())
                                          : fit_internal::SolveAlm(input, layout, layout.StartValues());

@@ -46,6 +46,9 @@ struct FitResult {
 struct FitStart {
   CubicSpline spline;
   Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic> free;
+  // ipopt: IPOPT iterations allowed over all passes (refine.refit_iterations);
+  // 0 = no budget (each pass up to its own cap). alm does not read it.
+  int ipopt_iterations = 0;
 };
 
 // @pre reference sampled at 200 Hz; hands may be null (no hand term).

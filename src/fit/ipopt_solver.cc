@@ -488,7 +488,8 @@ class IpoptFit {
       const auto clock = std::chrono::steady_clock::now();
       Ipopt::SmartPtr<FitTnlp> nlp = new FitTnlp(p_, collision_.get(), group_, cons, &x, &z_lower, &z_upper, &lambda);
       Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-      SetOptions(*app->Options(), warm);
+      const int left = in_.iteration_budget > 0 ? in_.iteration_budget - out.inner_iterations : kMaxIterations;
+      SetOptions(*app->Options(), warm, std::min(kMaxIterations, left));
       // no ipopt.opt from the working directory (fixed options); a file for
       // development experiments only through ODORI_IPOPT_OPTIONS
       const char* file = std::getenv("ODORI_IPOPT_OPTIONS");
@@ -523,6 +524,11 @@ class IpoptFit {
       }
       if (added == 0) break;
       if (pass == kMaxPasses) solved = false;
+      if (in_.iteration_budget > 0 && out.inner_iterations >= in_.iteration_budget) {
+        solved = false;  // rows still to join, no iterations left
+        message += ", its budget of " + std::to_string(in_.iteration_budget) + " iterations spent";
+        break;
+      }
     }
     out.message = "ipopt: " + message + " after " + std::to_string(out.outer_iterations) + " passes";
     Report(x, out.outer_iterations);
@@ -537,7 +543,7 @@ class IpoptFit {
     return {static_cast<int>(c.kind), c.kind == Constraint::kCollision ? -1 : c.id, c.row};
   }
 
-  void SetOptions(Ipopt::OptionsList& o, bool warm) const {
+  void SetOptions(Ipopt::OptionsList& o, bool warm, int max_iterations) const {
     o.SetIntegerValue("print_level", trace_log_ ? 5 : 0);
     o.SetStringValue("sb", "yes");
     o.SetStringValue("linear_solver", "mumps");
@@ -549,7 +555,7 @@ class IpoptFit {
     o.SetNumericValue("tol", kTolerance);
     o.SetNumericValue("constr_viol_tol", kConstraintTolerance);
     o.SetNumericValue("acceptable_constr_viol_tol", kConstraintTolerance);
-    o.SetIntegerValue("max_iter", kMaxIterations);
+    o.SetIntegerValue("max_iter", max_iterations);
     o.SetStringValue("mu_strategy", "adaptive");
     if (std::getenv("ODORI_IPOPT_DERIVATIVE_TEST")) {  // development: IPOPT's finite-difference check
       o.SetStringValue("derivative_test", "first-order");

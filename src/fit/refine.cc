@@ -266,6 +266,10 @@ RefineResult Refine(const JointTrajectory& reference, const HandTargets* hands, 
     throw std::invalid_argument("refine.min_window_control_points = " +
                                 std::to_string(refine.min_window_control_points) + " must be >= 1");
   }
+  if (refine.refit_iterations < 1) {
+    throw std::invalid_argument("refine.refit_iterations = " + std::to_string(refine.refit_iterations) +
+                                " must be >= 1");
+  }
   RefineResult result;
   result.fit = base;
   if (refine.levels == 0 || options.solver == SolverKind::kNone) return result;
@@ -295,6 +299,7 @@ RefineResult Refine(const JointTrajectory& reference, const HandTargets* hands, 
     // exact subdivision (eq. 5.27), then free only the flagged windows
     FitStart start;
     start.spline = Subdivide(current.spline);
+    start.ipopt_iterations = refine.refit_iterations;
     RefineLevel record;
     record.level = level;
     record.knot_period_s = start.spline.knot_period_s();

@@ -31,6 +31,15 @@ struct RefineOptions {
   //    velocity 0.8, torque 1.0; bench/solver_bench BM_Refine).
   enum class RefitSolver { kAuto, kAlm, kIpopt };
   RefitSolver refit_solver = RefitSolver::kAuto;
+  // refine.refit_iterations: IPOPT iterations an ipopt refit may take, over
+  // all its passes (FitStart::ipopt_iterations). A refit starts at a spline
+  // that meets every limit, and what IPOPT gains late is small and dear: on
+  // the Bandai dance at every default limit (20 s) the level-2 refit's first
+  // pass found its best feasible objective 5628.62 at iteration 443 and
+  // 5628.17 (8e-5 lower) at 1173, ran on to 1657 iterations (706 s), and the
+  // run did not finish in 47 min. What a refit stopped by it breaks is
+  // blended back, as an alm refit's torque is.
+  int refit_iterations = 600;
 };
 
 struct RefineWindow {
@@ -85,8 +94,8 @@ struct RefineResult {
 // same curve, is kept), so refinement never loses a certified limit and
 // never raises the RMS error.
 // solver `none` is returned unrefined.
-// @throws std::invalid_argument for refine.levels < 0, error_threshold_rad <= 0
-// or min_window_control_points < 1, naming the config key.
+// @throws std::invalid_argument for refine.levels < 0, error_threshold_rad <= 0,
+// min_window_control_points < 1 or refit_iterations < 1, naming the config key.
 RefineResult Refine(const JointTrajectory& reference, const HandTargets* hands, const RobotModel& robot,
                     InverseDynamics& dynamics, const FitOptions& options, const RefineOptions& refine,
                     const FitResult& base);

@@ -26,6 +26,8 @@ struct SolverInput {
   // true: x0 is a certified spline (refinement), so every limit is in the
   // problem from the first round; false: x0 is the unconstrained fit.
   bool warm_start = false;
+  // ipopt: IPOPT iterations over all passes (FitStart::ipopt_iterations); 0 = none
+  int iteration_budget = 0;
 };
 
 struct SolverOutput {

@@ -353,6 +353,10 @@ TEST_F(RefineTest, RejectsBadOptions) {
   bad.min_window_control_points = 0;
   EXPECT_THAT([&] { Refine(ref, nullptr, *robot_, *dynamics_, Options(), bad, base); },
               ThrowsMessage<std::invalid_argument>(HasSubstr("refine.min_window_control_points = 0 must be >= 1")));
+  bad = RefineOptions();
+  bad.refit_iterations = 0;
+  EXPECT_THAT([&] { Refine(ref, nullptr, *robot_, *dynamics_, Options(), bad, base); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("refine.refit_iterations = 0 must be >= 1")));
 }
 
 // The first 3 s of the salsa lead (the CMU lead-in frames trimmed, mocap README).
@@ -395,6 +399,51 @@ TEST(RefineIpoptTest, IpoptRefitsOptimizeTorqueWithoutBlending) {
   double torque = 0.0;
   for (const JointCertificate& jc : refined.fit.certificate.joints) torque = std::max(torque, jc.torque.ratio);
   EXPECT_GT(torque, 0.99);  // the torque limit binds
+}
+
+// refine.refit_iterations bounds an ipopt refit: over all its passes IPOPT
+// takes no more, says it stopped short, and refinement still keeps every
+// limit and never raises the error (what the refit left broken is blended
+// back).
+TEST(RefineIpoptTest, ARefitStopsAtItsIterationBudget) {
+  constexpr int kBudget = 5;
+  const JointTrajectory ref = SalsaLeadStart();
+  MujocoInverseDynamics dyn(fit_test::Hrp2());
+  const FitOptions options = TorqueBinds(SolverKind::kIpopt);
+  const FitResult base = FitTrajectory(ref, nullptr, fit_test::Hrp2(), dyn, options);
+  ASSERT_TRUE(base.certificate.all_met);
+
+  // the refit alone: the subdivided spline, the right arm freed over 1-2 s
+  FitStart start;
+  start.spline = Subdivide(base.spline);
+  start.free = Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic>::Constant(start.spline.num_control_points(),
+                                                                          start.spline.num_joints(), false);
+  for (int j = 0; j < start.spline.num_joints(); ++j) {
+    if (start.spline.joint_names()[j].rfind("RARM_", 0) != 0) continue;
+    for (int i = 0; i < start.spline.num_control_points(); ++i) {
+      const double t = start.spline.t0_s() + (i - 1) * start.spline.knot_period_s();
+      start.free(i, j) = t >= 1.0 && t <= 2.0;
+    }
+  }
+  start.ipopt_iterations = kBudget;
+  FitOptions refit = options;
+  refit.knot_period_s = start.spline.knot_period_s();
+  const FitResult stopped = FitTrajectory(ref, nullptr, fit_test::Hrp2(), dyn, refit, &start);
+  EXPECT_LE(stopped.stats.inner_iterations, kBudget);
+  EXPECT_GT(stopped.stats.inner_iterations, 0);
+  EXPECT_FALSE(stopped.stats.converged);
+  EXPECT_THAT(stopped.stats.message, HasSubstr("Maximum_Iterations_Exceeded")) << stopped.stats.message;
+  start.ipopt_iterations = 0;  // no budget: the same refit converges
+  EXPECT_TRUE(FitTrajectory(ref, nullptr, fit_test::Hrp2(), dyn, refit, &start).stats.converged);
+
+  RefineOptions refine;
+  refine.levels = 1;
+  refine.refit_iterations = kBudget;
+  const RefineResult refined = Refine(ref, nullptr, fit_test::Hrp2(), dyn, options, refine, base);
+  ASSERT_EQ(refined.levels.size(), 1u);
+  const RefineLevel& level = refined.levels.front();
+  EXPECT_LE(level.rms_error_after_rad, level.rms_error_before_rad) << level.note;
+  EXPECT_TRUE(refined.fit.certificate.all_met) << ::testing::PrintToString(refined.fit.certificate.violations);
 }
 
 // auto is the winner case by case: the fit's solver, with or without the

@@ -38,6 +38,8 @@ refine:
   error_threshold_rad: 0.035
   density: true
   min_window_control_points: 6
+  refit_solver: auto
+  refit_iterations: 600
 replay:
   physics_dt_s: 0.001
   interpolation: linear
