@@ -38,8 +38,12 @@ struct RefineOptions {
   // pass found its best feasible objective 5628.62 at iteration 443 and
   // 5628.17 (8e-5 lower) at 1173, ran on to 1657 iterations (706 s), and the
   // run did not finish in 47 min. What a refit stopped by it breaks is
-  // blended back, as an alm refit's torque is.
-  int refit_iterations = 600;
+  // blended back, as an alm refit's torque is. At 600 the salsa lead's
+  // level-2 refit (velocity 0.8, torque 1.0; bench/solver_bench BM_Refine)
+  // stopped in its first pass (747 iterations in all) and the blend ended
+  // 1.8% higher in objective (575.38 against 565.28); the lead's every
+  // refit so far took at most 882.
+  int refit_iterations = 1000;
 };
 
 struct RefineWindow {

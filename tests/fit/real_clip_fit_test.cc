@@ -174,8 +174,11 @@ TEST(RealClipFitTest, IpoptRefitsOptimizeTorqueBesideTheCollisionRows) {
   ASSERT_TRUE(options.limits.collision_margin_m.has_value());
   const FitResult base = FitTrajectory(clip, nullptr, Hrp2(), dyn, options);
   ASSERT_TRUE(base.certificate.all_met) << ::testing::PrintToString(base.certificate.violations);
-  const RefineOptions refine;  // two levels, auto refits
+  RefineOptions refine;  // two levels, auto refits
   ASSERT_EQ(RefitSolverFor(options, refine.refit_solver), SolverKind::kIpopt);
+  // the refits' own ending, not the budget's: level 2 took 956 iterations
+  // in three passes (2026-12-21), next to the default budget of 1000
+  refine.refit_iterations = 100000;
   const RefineResult refined = Refine(clip, nullptr, Hrp2(), dyn, options, refine, base);
   ASSERT_EQ(refined.levels.size(), 2u);
   double rms = base.stats.rms_error_rad;

@@ -39,7 +39,7 @@ refine:
   density: true
   min_window_control_points: 6
   refit_solver: auto
-  refit_iterations: 600
+  refit_iterations: 1000
 replay:
   physics_dt_s: 0.001
   interpolation: linear
