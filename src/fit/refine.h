@@ -40,9 +40,9 @@ struct RefineOptions {
   // run did not finish in 47 min. What a refit stopped by it breaks is
   // blended back, as an alm refit's torque is. At 600 the salsa lead's
   // level-2 refit (velocity 0.8, torque 1.0; bench/solver_bench BM_Refine)
-  // stopped in its first pass (747 iterations in all) and the blend ended
-  // 1.8% higher in objective (575.38 against 565.28); the lead's every
-  // refit so far took at most 882.
+  // stopped in its first pass (747 of its 1,036 iterations) and the blend
+  // ended 1.8% higher in objective (575.38 against 565.28); at 1000 only
+  // its last pass (39 iterations, 28 torque samples joined) is cut short.
   int refit_iterations = 1000;
 };
 
