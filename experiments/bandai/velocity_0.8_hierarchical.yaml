@@ -10,8 +10,8 @@ description: >-
   (RMS 0.232 -> 0.209 -> 0.202 rad), and at t = 2.835 s the right shoulder pitch (RARM_JOINT0)
   passes its 2%-of-range stop (0.0864 > 0.0838 rad): without a force limit its servo saturates. On
   the full 20 s window (odori run --no-render, 2026-12-21, default solver ipopt, ipopt refits) it
-  fails too: RMS 0.3197 rad (level 0: 0.3343; level 1 kept, level 2 kept), certificate met, closest
-  pair waist|LARM_palm at 10.0 mm, and the replay stops at LARM_JOINT4 (tracking error, 1.015 of
+  fails too: RMS 0.3198 rad (level 0: 0.3343; level 1 kept, level 2 kept), certificate met, closest
+  pair waist|LARM_palm at 10.0 mm, and the replay stops at LARM_JOINT4 (tracking error, 1.014 of
   its threshold) at 2.455 s.
 expect: fail
 motion:

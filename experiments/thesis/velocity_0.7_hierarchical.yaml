@@ -9,9 +9,9 @@ description: >-
   fail: without a force limit the servos saturate and the replay stops, as the thesis saw on the
   robot at 0.8 (here already at 0.7, in simulation). Measured on the full clip (odori run
   --no-render, 2026-12-21, default solver ipopt, ipopt refits, with odori's default self-collision
-  limit, 1 cm): fail, RMS 0.1226 rad (level 0: 0.1405; level 1 kept, level 2 kept), certificate met,
-  closest pair waist|LARM_palm at 10.0 mm; the replay stops at LARM_JOINT0 (tracking error, 1.001 of
-  its threshold) at 0.650 s.
+  limit, 1 cm; two runs at a time): fail, RMS 0.1231 rad (level 0: 0.1405; level 1 kept, level 2
+  kept), certificate met, closest pair at 10.0 mm; the replay stops at LARM_JOINT0 (tracking error,
+  1.015 of its threshold) at 0.655 s.
 expect: fail
 motion:
   source: ../../../shared/mocap/cmu_60_12_salsa_lead.bvh

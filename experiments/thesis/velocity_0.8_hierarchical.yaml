@@ -8,10 +8,10 @@ description: >-
   above 2x its limit. Here the replay decides; compare replay.torque_ratio and the stop. Expected
   fail: this is the thesis's robot failure (right JOINT3 stopped, force above 2x the limit); without
   a force limit the replay stops. Measured on the full clip (odori run --no-render, 2026-12-21,
-  default solver ipopt, ipopt refits, with odori's default self-collision limit, 1 cm): fail, RMS
-  0.1130 rad (level 0: 0.1329; level 1 kept, level 2 kept), certificate met, closest pair
-  waist|LARM_palm at 10.0 mm; the replay stops at LARM_JOINT0 (tracking error, 1.071 of its
-  threshold) at 0.645 s.
+  default solver ipopt, ipopt refits, with odori's default self-collision limit, 1 cm; two runs at
+  a time): fail, RMS 0.1144 rad (level 0: 0.1329; level 1 kept, level 2 kept), certificate met,
+  closest pair chest|LARM_wrist at 10.0 mm; the replay stops at LARM_JOINT0 (tracking error, 1.074
+  of its threshold) at 0.645 s.
 expect: fail
 motion:
   source: ../../../shared/mocap/cmu_60_12_salsa_lead.bvh
