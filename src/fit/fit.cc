@@ -129,6 +129,7 @@ FitResult FitTrajectory(const JointTrajectory& reference, const HandTargets* han
     result.stats.outer_iterations = out.outer_iterations;
     result.stats.inner_iterations = out.inner_iterations;
     result.stats.converged = out.converged;
+    result.stats.iteration_budget_spent = out.iteration_budget_spent;
     result.stats.message = out.message;
     result.infeasible = out.infeasible;
     if (options.solver == SolverKind::kThesis) {

@@ -25,6 +25,7 @@ struct FitStats {
   double rms_error_rad = 0.0;  // over optimized joints and all 200 Hz samples
   double max_error_rad = 0.0;
   bool converged = false;
+  bool iteration_budget_spent = false;  // ipopt: stopped at FitStart::ipopt_iterations
   std::string message;         // the solver's last word, for the log
 };
 

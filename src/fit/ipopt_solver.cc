@@ -534,6 +534,7 @@ class IpoptFit {
     Report(x, out.outer_iterations);
     out.infeasible = p_.infeasible;
     out.converged = solved && out.infeasible.empty();
+    out.iteration_budget_spent = in_.iteration_budget > 0 && out.inner_iterations >= in_.iteration_budget;
     out.x = std::move(x);
     return out;
   }

@@ -369,6 +369,9 @@ RefineResult Refine(const JointTrajectory& reference, const HandTargets* hands, 
           << " rad";
       record.note = msg.str();
     }
+    if (refined.stats.iteration_budget_spent)
+      record.note += std::string(record.note.empty() ? "" : "; ") + "its refit stopped at refine.refit_iterations = " +
+                     std::to_string(refine.refit_iterations);
     if (record.accepted) {
       result.fit = std::move(refined);
     } else {

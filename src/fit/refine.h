@@ -69,7 +69,8 @@ struct RefineLevel {
   // false when the re-optimized spline was rejected (a limit the level-start
   // spline met was broken, the blend kept none of it, or the RMS error rose)
   // and the level kept the subdivided spline unchanged; `note` says why, or,
-  // for a kept level, how the re-fit was blended back.
+  // for a kept level, how the re-fit was blended back; and, for either, when
+  // the refit stopped at refine.refit_iterations.
   bool accepted = true;
   std::string note;
 };

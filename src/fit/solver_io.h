@@ -35,6 +35,7 @@ struct SolverOutput {
   int outer_iterations = 0;
   int inner_iterations = 0;
   bool converged = false;
+  bool iteration_budget_spent = false;  // ipopt: SolverInput::iteration_budget reached
   std::string message;
   std::vector<std::string> infeasible;  // "infeasible: <joint> at t=<t> s: ..."
 };

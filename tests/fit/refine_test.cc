@@ -432,9 +432,12 @@ TEST(RefineIpoptTest, ARefitStopsAtItsIterationBudget) {
   EXPECT_LE(stopped.stats.inner_iterations, kBudget);
   EXPECT_GT(stopped.stats.inner_iterations, 0);
   EXPECT_FALSE(stopped.stats.converged);
+  EXPECT_TRUE(stopped.stats.iteration_budget_spent);
   EXPECT_THAT(stopped.stats.message, HasSubstr("Maximum_Iterations_Exceeded")) << stopped.stats.message;
   start.ipopt_iterations = 0;  // no budget: the same refit converges
-  EXPECT_TRUE(FitTrajectory(ref, nullptr, fit_test::Hrp2(), dyn, refit, &start).stats.converged);
+  const FitResult whole = FitTrajectory(ref, nullptr, fit_test::Hrp2(), dyn, refit, &start);
+  EXPECT_TRUE(whole.stats.converged);
+  EXPECT_FALSE(whole.stats.iteration_budget_spent);
 
   RefineOptions refine;
   refine.levels = 1;
@@ -442,6 +445,7 @@ TEST(RefineIpoptTest, ARefitStopsAtItsIterationBudget) {
   const RefineResult refined = Refine(ref, nullptr, fit_test::Hrp2(), dyn, options, refine, base);
   ASSERT_EQ(refined.levels.size(), 1u);
   const RefineLevel& level = refined.levels.front();
+  EXPECT_THAT(level.note, HasSubstr("its refit stopped at refine.refit_iterations = 5")) << level.note;
   EXPECT_LE(level.rms_error_after_rad, level.rms_error_before_rad) << level.note;
   EXPECT_TRUE(refined.fit.certificate.all_met) << ::testing::PrintToString(refined.fit.certificate.violations);
 }
