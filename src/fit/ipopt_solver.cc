@@ -524,7 +524,7 @@ class IpoptFit {
       }
       if (added == 0) break;
       if (pass == kMaxPasses) solved = false;
-      if (in_.iteration_budget > 0 && out.inner_iterations >= in_.iteration_budget) {
+      if (BudgetSpent(out)) {
         solved = false;  // rows still to join, no iterations left
         message += ", its budget of " + std::to_string(in_.iteration_budget) + " iterations spent";
         break;
@@ -534,12 +534,17 @@ class IpoptFit {
     Report(x, out.outer_iterations);
     out.infeasible = p_.infeasible;
     out.converged = solved && out.infeasible.empty();
-    out.iteration_budget_spent = in_.iteration_budget > 0 && out.inner_iterations >= in_.iteration_budget;
+    out.iteration_budget_spent = BudgetSpent(out);
     out.x = std::move(x);
     return out;
   }
 
  private:
+  // SolverInput::iteration_budget reached by the passes so far
+  bool BudgetSpent(const SolverOutput& out) const {
+    return in_.iteration_budget > 0 && out.inner_iterations >= in_.iteration_budget;
+  }
+
   static Key KeyOf(const Constraint& c) {
     return {static_cast<int>(c.kind), c.kind == Constraint::kCollision ? -1 : c.id, c.row};
   }

@@ -37,22 +37,10 @@ class InverseDynamics {
                                       const Eigen::VectorXd& qdd, Eigen::VectorXd* tau,
                                       Eigen::MatrixXd* dtau_dq, Eigen::MatrixXd* dtau_dqd,
                                       double step = kDefaultDerivativeStep) {
-    const int n = num_joints();
-    *tau = Compute(q, qd, qdd);
-    dtau_dq->resize(n, n);
-    dtau_dqd->resize(n, n);
-    Eigen::VectorXd shifted = q;
-    for (int i = 0; i < n; ++i) {
-      shifted[i] += step;
-      dtau_dq->col(i) = (Compute(shifted, qd, qdd) - *tau) / step;
-      shifted[i] = q[i];
-    }
-    shifted = qd;
-    for (int i = 0; i < n; ++i) {
-      shifted[i] += step;
-      dtau_dqd->col(i) = (Compute(q, shifted, qdd) - *tau) / step;
-      shifted[i] = qd[i];
-    }
+    std::vector<int> all(num_joints());
+    for (int i = 0; i < num_joints(); ++i) all[i] = i;
+    // the generic columns, not an override's: this is the reference the overrides are tested against
+    InverseDynamics::ComputeWithColumnDerivatives(q, qd, qdd, all, tau, dtau_dq, dtau_dqd, step);
   }
 
   // As ComputeWithDerivatives over the joints in `columns` only: column c of
