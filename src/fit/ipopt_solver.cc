@@ -63,27 +63,45 @@ struct Constraint {
 // renumbered by every screen, so theirs restart at 0.
 using Key = std::tuple<int, int, int>;
 
+// The NLP of one pass over `unknowns` (ascending indices into the layout's
+// unknowns; the others hold their values in *x): the objective terms that
+// read them and the constraints `constraints`, whose unknowns must all be
+// among them. x, z_lower, z_upper are over every unknown of the layout.
 class FitTnlp : public Ipopt::TNLP {
  public:
   FitTnlp(FitProblem& problem, CollisionFamily* collision, const std::vector<const SpanConstraintGroup*>& groups,
-          std::vector<Constraint> constraints, std::vector<double>* x, std::vector<double>* z_lower,
-          std::vector<double>* z_upper, std::vector<double>* lambda)
+          std::vector<Constraint> constraints, std::vector<int> unknowns, std::vector<double>* x,
+          std::vector<double>* z_lower, std::vector<double>* z_upper, std::vector<double>* lambda)
       : p_(problem),
         collision_(collision),
         groups_(groups),
         cons_(std::move(constraints)),
+        vars_(std::move(unknowns)),
         x_(x),
         z_lower_(z_lower),
         z_upper_(z_upper),
-        lambda_(lambda) {
+        lambda_(lambda),
+        point_(*x) {
+    local_.assign(p_.layout.num_vars, -1);
+    for (size_t i = 0; i < vars_.size(); ++i) local_[vars_[i]] = static_cast<int>(i);
+    auto reads_unknowns = [&](const std::vector<int>& vars) {
+      return std::any_of(vars.begin(), vars.end(), [&](int v) { return local_[v] >= 0; });
+    };
+    for (const DataBlock& b : p_.data)
+      if (reads_unknowns(b.params.vars)) data_.push_back(&b);
+    for (const auto& d : p_.hand_data)
+      if (reads_unknowns(d->params.vars)) hands_.push_back(d.get());
+    for (const Constraint& c : cons_)
+      for (int v : c.vars)
+        if (local_[v] < 0) throw std::logic_error("ipopt: a constraint reads an unknown outside its pass");
     // Hessian pattern (lower triangle): the data blocks and the hand samples
     auto add_block = [&](const std::vector<int>& vars) {
       for (int a : vars)
         for (int b : vars)
-          if (b <= a) hess_index_.emplace(std::make_pair(a, b), 0);
+          if (b <= a && local_[a] >= 0 && local_[b] >= 0) hess_index_.emplace(std::make_pair(a, b), 0);
     };
-    for (const DataBlock& b : p_.data) add_block(b.params.vars);
-    for (const auto& d : p_.hand_data) add_block(d->params.vars);
+    for (const DataBlock* b : data_) add_block(b->params.vars);
+    for (const HandSampleData* d : hands_) add_block(d->params.vars);
     for (const SpanConstraintGroup& g : p_.span_groups) add_block(g.params.vars);
     for (auto& [entry, index] : hess_index_) {
       index = static_cast<int>(hess_entries_.size());
@@ -92,7 +110,8 @@ class FitTnlp : public Ipopt::TNLP {
     // The data term (5.1) is linear in the unknowns: its Hessian 2 J^T J is
     // constant, summed once here instead of at every eval_h.
     data_hessian_.assign(hess_entries_.size(), 0.0);
-    for (const DataBlock& b : p_.data) {
+    for (const DataBlock* block : data_) {
+      const DataBlock& b = *block;
       const std::vector<int> index = LowerIndex(b.params.vars);
       const int nv = static_cast<int>(b.params.vars.size());
       for (size_t r = 0; r < b.rows.size(); ++r) {
@@ -105,7 +124,7 @@ class FitTnlp : public Ipopt::TNLP {
             if (index[a * nv + c] >= 0) data_hessian_[index[a * nv + c]] += 2.0 * jr[a] * jr[c];
       }
     }
-    for (const auto& d : p_.hand_data) hand_index_.push_back(LowerIndex(d->params.vars));
+    for (const HandSampleData* d : hands_) hand_index_.push_back(LowerIndex(d->params.vars));
     for (const Constraint& c : cons_) {
       if (c.kind == Constraint::kTorque && (torque_ids_.empty() || torque_ids_.back() != c.id))
         torque_ids_.push_back(c.id);
@@ -121,7 +140,7 @@ class FitTnlp : public Ipopt::TNLP {
         for (int e = 0; e < 4; ++e) {
           if (sp.slot[0][a] < 0 || sp.slot[0][e] < 0) continue;
           const int va = sp.vars[sp.slot[0][a]], ve = sp.vars[sp.slot[0][e]];
-          if (ve <= va) interior_index_[i][4 * a + e] = hess_index_.at({va, ve});
+          if (ve <= va) interior_index_[i][4 * a + e] = hess_index_.at({va, ve});  // in the pass: checked above
         }
     }
   }
@@ -133,7 +152,7 @@ class FitTnlp : public Ipopt::TNLP {
   int num_torque_samples() const { return static_cast<int>(torque_ids_.size()); }
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag, IndexStyleEnum& style) override {
-    n = p_.layout.num_vars;
+    n = static_cast<Index>(vars_.size());
     m = static_cast<Index>(cons_.size());
     nnz_jac_g = nnz_jac_;
     nnz_h_lag = static_cast<Index>(hess_entries_.size());
@@ -142,10 +161,11 @@ class FitTnlp : public Ipopt::TNLP {
   }
 
   bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l, Number* g_u) override {
-    for (Index v = 0; v < n; ++v) {
+    for (Index i = 0; i < n; ++i) {
+      const int v = vars_[i];
       const bool bounded = std::isfinite(p_.lower[v]);
-      x_l[v] = bounded ? p_.AimLower(v) : -kInf;
-      x_u[v] = bounded ? p_.AimUpper(v) : kInf;
+      x_l[i] = bounded ? p_.AimLower(v) : -kInf;
+      x_u[i] = bounded ? p_.AimUpper(v) : kInf;
     }
     for (Index i = 0; i < m; ++i) {
       g_l[i] = cons_[i].lo;
@@ -154,12 +174,14 @@ class FitTnlp : public Ipopt::TNLP {
     return true;
   }
 
-  bool get_starting_point(Index, bool init_x, Number* x, bool init_z, Number* z_L, Number* z_U, Index,
+  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number* z_L, Number* z_U, Index,
                           bool init_lambda, Number* lambda) override {
-    if (init_x) std::copy(x_->begin(), x_->end(), x);
-    if (init_z) {
-      std::copy(z_lower_->begin(), z_lower_->end(), z_L);
-      std::copy(z_upper_->begin(), z_upper_->end(), z_U);
+    for (Index i = 0; i < n; ++i) {
+      if (init_x) x[i] = (*x_)[vars_[i]];
+      if (init_z) {
+        z_L[i] = (*z_lower_)[vars_[i]];
+        z_U[i] = (*z_upper_)[vars_[i]];
+      }
     }
     if (init_lambda) std::copy(lambda_->begin(), lambda_->end(), lambda);
     return true;
@@ -169,7 +191,7 @@ class FitTnlp : public Ipopt::TNLP {
     Update(n, x, new_x);
     obj_value = DataObjective(nullptr);
     const double w = p_.in.options->hand.weight;
-    for (const auto& d : p_.hand_data) {
+    for (HandSampleData* d : hands_) {
       p_.HandEvaluate(*d, point_, false);
       obj_value += w * (d->fk - d->target).squaredNorm();
     }
@@ -178,15 +200,15 @@ class FitTnlp : public Ipopt::TNLP {
 
   bool eval_grad_f(Index n, const Number* x, bool new_x, Number* grad_f) override {
     Update(n, x, new_x);
-    std::vector<double> g(n, 0.0);
+    std::vector<double> g(point_.size(), 0.0);  // over every unknown
     DataObjective(&g);
     const double w = p_.in.options->hand.weight;
-    for (const auto& d : p_.hand_data) {
+    for (HandSampleData* d : hands_) {
       p_.HandEvaluate(*d, point_, true);
       const Eigen::VectorXd e = 2.0 * w * d->jac.transpose() * (d->fk - d->target);
       for (size_t b = 0; b < d->params.vars.size(); ++b) g[d->params.vars[b]] += e[b];
     }
-    std::copy(g.begin(), g.end(), grad_f);
+    for (Index i = 0; i < n; ++i) grad_f[i] = g[vars_[i]];
     return true;
   }
 
@@ -204,7 +226,7 @@ class FitTnlp : public Ipopt::TNLP {
       for (Index i = 0; i < m; ++i)
         for (int v : cons_[i].vars) {
           iRow[k] = i;
-          jCol[k] = v;
+          jCol[k] = local_[v];
           ++k;
         }
       return true;
@@ -225,16 +247,16 @@ class FitTnlp : public Ipopt::TNLP {
               Index nele_hess, Index* iRow, Index* jCol, Number* values) override {
     if (!values) {
       for (Index k = 0; k < nele_hess; ++k) {
-        iRow[k] = hess_entries_[k].first;
-        jCol[k] = hess_entries_[k].second;
+        iRow[k] = local_[hess_entries_[k].first];
+        jCol[k] = local_[hess_entries_[k].second];
       }
       return true;
     }
     Update(n, x, new_x);
     for (Index k = 0; k < nele_hess; ++k) values[k] = obj_factor * data_hessian_[k];
     const double w = p_.in.options->hand.weight;
-    for (size_t h = 0; h < p_.hand_data.size(); ++h) {
-      HandSampleData& d = *p_.hand_data[h];
+    for (size_t h = 0; h < hands_.size(); ++h) {
+      HandSampleData& d = *hands_[h];
       p_.HandEvaluate(d, point_, true);
       const Eigen::MatrixXd jtj = 2.0 * w * d.jac.transpose() * d.jac;
       const int nv = static_cast<int>(d.params.vars.size());
@@ -269,15 +291,17 @@ class FitTnlp : public Ipopt::TNLP {
     // at every default limit still end this way.
     const bool failed = status != Ipopt::SUCCESS && status != Ipopt::STOP_AT_ACCEPTABLE_POINT && !stalled;
     kept_best = failed && HandBackBestFeasible(!best_x_.empty(), Feasible(m, g), obj_value, stall_.best_objective());
+    const Number* final_x = x;
+    objective = obj_value;
     if (stalled || kept_best) {
       objective = stall_.best_objective();
-      *x_ = best_x_;  // the multipliers stay those of the last iterate: a warm start only
-    } else {
-      objective = obj_value;
-      x_->assign(x, x + n);
+      final_x = best_x_.data();  // the multipliers stay those of the last iterate: a warm start only
     }
-    z_lower_->assign(z_L, z_L + n);
-    z_upper_->assign(z_U, z_U + n);
+    for (Index i = 0; i < n; ++i) {
+      (*x_)[vars_[i]] = final_x[i];
+      (*z_lower_)[vars_[i]] = z_L[i];
+      (*z_upper_)[vars_[i]] = z_U[i];
+    }
     lambda_->assign(lambda, lambda + m);
   }
 
@@ -299,7 +323,7 @@ class FitTnlp : public Ipopt::TNLP {
     const bool feasible = Feasible(static_cast<Index>(g.size()), g.data());
     switch (stall_.Observe(feasible, cq->unscaled_curr_f())) {
       case StallWatch::Step::kBest:
-        best_x_.resize(x_->size());
+        best_x_.resize(vars_.size());
         adapter->ResortX(*data->curr()->x(), best_x_.data());
         return true;
       case StallWatch::Step::kStalled: stalled = !best_x_.empty(); return !stalled;
@@ -323,25 +347,29 @@ class FitTnlp : public Ipopt::TNLP {
   }
 
   // Position in hess_entries_ of each lower-triangle pair (vars[a], vars[c]),
-  // row-major over a, c; -1 above the diagonal.
+  // row-major over a, c; -1 above the diagonal or outside the pass.
   std::vector<int> LowerIndex(const std::vector<int>& vars) const {
     const int nv = static_cast<int>(vars.size());
     std::vector<int> index(nv * nv, -1);
     for (int a = 0; a < nv; ++a)
       for (int c = 0; c < nv; ++c)
-        if (vars[c] <= vars[a]) index[a * nv + c] = hess_index_.at({vars[a], vars[c]});
+        if (vars[c] <= vars[a] && local_[vars[a]] >= 0 && local_[vars[c]] >= 0)
+          index[a * nv + c] = hess_index_.at({vars[a], vars[c]});
     return index;
   }
 
   void Update(Index n, const Number* x, bool new_x) {
-    if (!new_x && !point_.empty()) return;
-    point_.assign(x, x + n);
+    if (!new_x && point_set_) return;
+    for (Index i = 0; i < n; ++i) point_[vars_[i]] = x[i];
+    point_set_ = true;
     values_ready_ = jacobians_ready_ = false;
   }
 
+  // Thesis eq. (5.1) over the pass's data blocks; its gradient over every unknown.
   double DataObjective(std::vector<double>* grad) const {
     double f = 0.0;
-    for (const DataBlock& b : p_.data) {
+    for (const DataBlock* block : data_) {
+      const DataBlock& b = *block;
       const std::array<double, 4> p = PointsAt(b.params, 0, point_);
       for (size_t r = 0; r < b.rows.size(); ++r) {
         const Eigen::Vector4d& l = b.rows[r];
@@ -419,6 +447,10 @@ class FitTnlp : public Ipopt::TNLP {
   CollisionFamily* collision_;
   const std::vector<const SpanConstraintGroup*>& groups_;
   std::vector<Constraint> cons_;
+  std::vector<int> vars_;   // the pass's unknowns, ascending: IPOPT's variable i is vars_[i]
+  std::vector<int> local_;  // every unknown's IPOPT index, -1 outside the pass
+  std::vector<const DataBlock*> data_;   // the data blocks that read the pass's unknowns
+  std::vector<HandSampleData*> hands_;   // the hand samples that do
   std::vector<double>*x_, *z_lower_, *z_upper_, *lambda_;
   std::vector<int> torque_ids_;  // torque samples with rows, ascending
   int nnz_jac_ = 0;
@@ -429,8 +461,8 @@ class FitTnlp : public Ipopt::TNLP {
   std::vector<double> data_hessian_;               // 2 J^T J of the data term, per hess_entries_
   std::vector<std::vector<int>> hand_index_;       // LowerIndex of each hand sample's unknowns
   std::vector<std::vector<int>> interior_index_;   // per constraint: 4 x 4 Hessian positions (interior only)
-  std::vector<double> point_;
-  bool values_ready_ = false, jacobians_ready_ = false;
+  std::vector<double> point_;  // every unknown: the pass's from IPOPT, the others from *x_
+  bool point_set_ = false, values_ready_ = false, jacobians_ready_ = false;
 };
 
 const char* StatusName(Ipopt::ApplicationReturnStatus s) {
@@ -481,31 +513,36 @@ class IpoptFit {
     bool warm = false, solved = false;
     std::string message;
     for (int pass = 1; pass <= kMaxPasses; ++pass) {
-      std::vector<Constraint> cons = Constraints(x);
-      std::vector<double> lambda(cons.size(), 0.0);
-      for (size_t i = 0; i < cons.size(); ++i)
-        if (auto it = multipliers.find(KeyOf(cons[i])); it != multipliers.end()) lambda[i] = it->second;
       const auto clock = std::chrono::steady_clock::now();
-      Ipopt::SmartPtr<FitTnlp> nlp = new FitTnlp(p_, collision_.get(), group_, cons, &x, &z_lower, &z_upper, &lambda);
-      Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-      const int left = in_.iteration_budget > 0 ? in_.iteration_budget - out.inner_iterations : kMaxIterations;
-      SetOptions(*app->Options(), warm, std::min(kMaxIterations, left));
-      // no ipopt.opt from the working directory (fixed options); a file for
-      // development experiments only through ODORI_IPOPT_OPTIONS
-      const char* file = std::getenv("ODORI_IPOPT_OPTIONS");
-      Ipopt::ApplicationReturnStatus status = app->Initialize(file ? file : "");
-      if (status == Ipopt::Solve_Succeeded) status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
+      const std::vector<Constraint> cons = Constraints(x);
+      std::vector<int> part_of;
+      const std::vector<std::vector<int>> parts = Parts(cons, &part_of);
+      std::map<std::string, int> statuses;
+      double objective = 0.0;
+      int torque_samples = 0;
+      solved = true;
+      for (size_t k = 0; k < parts.size(); ++k) {
+        if (BudgetSpent(out)) {  // the parts left keep their start
+          solved = false;
+          ++statuses["not started, budget spent"];
+          continue;
+        }
+        std::vector<Constraint> part_cons;
+        for (size_t i = 0; i < cons.size(); ++i)
+          if (part_of[i] == static_cast<int>(k)) part_cons.push_back(cons[i]);
+        const PartResult r = SolvePart(std::move(part_cons), parts[k], warm, out, &x, &z_lower, &z_upper, &multipliers);
+        out.inner_iterations += r.iterations;
+        solved = solved && r.solved;
+        ++statuses[r.message];
+        objective += r.objective;
+        torque_samples += r.torque_samples;
+      }
       out.outer_iterations = pass;
-      out.inner_iterations += nlp->iterations;
-      const bool stalled = status == Ipopt::User_Requested_Stop && nlp->stalled;
-      message = stalled ? "Stalled_At_Best_Feasible" : StatusName(status);
-      if (nlp->kept_best) message += ", kept its best feasible iterate";
-      solved = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level || stalled;
+      message = PassMessage(statuses, parts.size());
       if (trace_)
-        std::fprintf(stderr, "ipopt pass %d: %zu constraints (%d torque samples), %d iterations, %s, objective %.12g, %.2f s\n",
-                     pass, cons.size(), nlp->num_torque_samples(), nlp->iterations, message.c_str(), nlp->objective,
+        std::fprintf(stderr, "ipopt pass %d: %zu constraints (%d torque samples) in %zu parts, %s, objective %.12g, %.2f s\n",
+                     pass, cons.size(), torque_samples, parts.size(), message.c_str(), objective,
                      std::chrono::duration<double>(std::chrono::steady_clock::now() - clock).count());
-      for (size_t i = 0; i < cons.size(); ++i) multipliers[KeyOf(cons[i])] = lambda[i];
       warm = solved;
       // check every sample; what broke its target outside the problem joins
       int added = 0;
@@ -540,6 +577,101 @@ class IpoptFit {
   }
 
  private:
+  struct PartResult {
+    int iterations = 0;
+    bool solved = false;
+    std::string message;  // IPOPT's status, or Stalled_At_Best_Feasible
+    double objective = 0.0;
+    int torque_samples = 0;
+  };
+
+  // One IPOPT solve over `unknowns` with constraints `cons`, warm from the
+  // multipliers of earlier passes; writes its unknowns of x, z_lower and
+  // z_upper and its constraints' multipliers.
+  PartResult SolvePart(std::vector<Constraint> cons, const std::vector<int>& unknowns, bool warm,
+                       const SolverOutput& so_far, std::vector<double>* x, std::vector<double>* z_lower,
+                       std::vector<double>* z_upper, std::map<Key, double>* multipliers) {
+    std::vector<double> lambda(cons.size(), 0.0);
+    for (size_t i = 0; i < cons.size(); ++i)
+      if (auto it = multipliers->find(KeyOf(cons[i])); it != multipliers->end()) lambda[i] = it->second;
+    std::vector<Key> keys;
+    bool collision_rows = false;
+    for (const Constraint& c : cons) {
+      keys.push_back(KeyOf(c));
+      collision_rows = collision_rows || c.kind == Constraint::kCollision;
+    }
+    Ipopt::SmartPtr<FitTnlp> nlp =
+        new FitTnlp(p_, collision_.get(), group_, std::move(cons), unknowns, x, z_lower,
+                    z_upper, &lambda);
+    Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+    const int left = in_.iteration_budget > 0 ? in_.iteration_budget - so_far.inner_iterations : kMaxIterations;
+    SetOptions(*app->Options(), warm, collision_rows, std::min(kMaxIterations, left));
+    // no ipopt.opt from the working directory (fixed options); a file for
+    // development experiments only through ODORI_IPOPT_OPTIONS
+    const char* file = std::getenv("ODORI_IPOPT_OPTIONS");
+    Ipopt::ApplicationReturnStatus status = app->Initialize(file ? file : "");
+    if (status == Ipopt::Solve_Succeeded) status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
+    PartResult r;
+    r.iterations = nlp->iterations;
+    const bool stalled = status == Ipopt::User_Requested_Stop && nlp->stalled;
+    r.message = stalled ? "Stalled_At_Best_Feasible" : StatusName(status);
+    if (nlp->kept_best) r.message += ", kept its best feasible iterate";
+    r.solved = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level || stalled;
+    r.objective = nlp->objective;
+    r.torque_samples = nlp->num_torque_samples();
+    for (size_t i = 0; i < keys.size(); ++i) (*multipliers)[keys[i]] = lambda[i];
+    return r;
+  }
+
+  // The pass's NLP falls apart where no objective term or constraint ties
+  // its unknowns (velocity and acceleration rows alone: one part per joint).
+  // Each part is solved alone: one IPOPT over all of them takes one step
+  // length and one barrier parameter for all, held back by the worst part.
+  // Salsa lead looped to 60 s, velocity 0.8, cold: 176 iterations together;
+  // RARM_JOINT0, LARM_JOINT2, CHEST_JOINT0 alone 36, 15, 9. Returns the
+  // parts' unknowns (ascending, parts ordered by their first unknown) and in
+  // part_of each constraint's part.
+  std::vector<std::vector<int>> Parts(const std::vector<Constraint>& cons, std::vector<int>* part_of) const {
+    const int n = p_.layout.num_vars;
+    std::vector<int> root(n);
+    for (int v = 0; v < n; ++v) root[v] = v;
+    auto find = [&](int v) {
+      while (root[v] != v) v = root[v] = root[root[v]];
+      return v;
+    };
+    auto tie = [&](const std::vector<int>& vars) {
+      for (size_t i = 1; i < vars.size(); ++i) {
+        const int a = find(vars[0]), b = find(vars[i]);
+        if (a != b) root[std::max(a, b)] = std::min(a, b);
+      }
+    };
+    for (const DataBlock& b : p_.data) tie(b.params.vars);
+    for (const auto& d : p_.hand_data) tie(d->params.vars);
+    for (const Constraint& c : cons) tie(c.vars);
+    std::vector<int> part(n, -1);
+    std::vector<std::vector<int>> parts;
+    for (int v = 0; v < n; ++v) {
+      const int r = find(v);
+      if (part[r] < 0) {
+        part[r] = static_cast<int>(parts.size());
+        parts.emplace_back();
+      }
+      parts[part[r]].push_back(v);
+    }
+    part_of->clear();
+    for (const Constraint& c : cons) part_of->push_back(c.vars.empty() ? -1 : part[find(c.vars[0])]);
+    return parts;
+  }
+
+  // One part: its status; several: how many parts ended how.
+  static std::string PassMessage(const std::map<std::string, int>& statuses, size_t num_parts) {
+    if (num_parts == 1 && statuses.size() == 1) return statuses.begin()->first;
+    std::string m = std::to_string(num_parts) + " parts:";
+    for (const auto& [status, count] : statuses) m += " " + std::to_string(count) + " " + status + ",";
+    m.pop_back();
+    return m;
+  }
+
   // SolverInput::iteration_budget reached by the passes so far
   bool BudgetSpent(const SolverOutput& out) const {
     return in_.iteration_budget > 0 && out.inner_iterations >= in_.iteration_budget;
@@ -549,7 +681,7 @@ class IpoptFit {
     return {static_cast<int>(c.kind), c.kind == Constraint::kCollision ? -1 : c.id, c.row};
   }
 
-  void SetOptions(Ipopt::OptionsList& o, bool warm, int max_iterations) const {
+  void SetOptions(Ipopt::OptionsList& o, bool warm, bool collision_rows, int max_iterations) const {
     o.SetIntegerValue("print_level", trace_log_ ? 5 : 0);
     o.SetStringValue("sb", "yes");
     o.SetStringValue("linear_solver", "mumps");
@@ -590,6 +722,15 @@ class IpoptFit {
       o.SetNumericValue("warm_start_slack_bound_frac", 1e-9);
       o.SetNumericValue("warm_start_mult_bound_push", 1e-9);
       o.SetNumericValue("mu_init", 1e-6);
+      // A warm pass starts next to its optimum at mu 1e-6: the monotone
+      // (Fiacco-McCormick) update takes it down without the adaptive
+      // strategy's extra solves per iteration (salsa lead looped to 60 s,
+      // velocity 0.8 + torque 1.0, its torque pass: 3.9 -> 1.7 s, the same
+      // objective to 3e-8). Not beside collision rows, whose gradients jump
+      // where the closest features switch: there the salsa lead's torque
+      // pass at every default limit ran out of its 3000 iterations (205 s)
+      // where adaptive takes 4.6 s.
+      if (!collision_rows) o.SetStringValue("mu_strategy", "monotone");
     }
   }
 

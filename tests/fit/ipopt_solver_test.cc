@@ -1,5 +1,6 @@
 // The interior-point fit (solver ipopt) against independent solutions, and
 // against alm on the same problems.
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -22,6 +23,8 @@ using fit_test::MakeReference;
 
 using fit_test::FastElbow;
 using fit_test::FitCost;
+using ::testing::HasSubstr;
+using ::testing::Not;
 
 TEST(IpoptFitTest, ExactVelocityHoldsBetweenTheKnotsAndMatchesAlm) {
   // exact mode: the interior maximum (Bernstein form) is a nonlinear
@@ -91,6 +94,53 @@ double Objective(const JointTrajectory& ref, const FitResult& fit, const FitOpti
     }
   }
   return sum;
+}
+
+TEST(IpoptFitTest, SolvesTheJointsOfAnUncoupledPassApartAtTheirOwnOptima) {
+  // velocity alone ties no joint to another: the pass is solved one joint
+  // at a time, and each joint ends where a fit of that joint alone ends
+  const JointTrajectory& ref = SalsaLeadWindow();
+  FitOptions options;
+  options.solver = SolverKind::kIpopt;
+  options.limits.velocity_scale = 0.8;
+  options.limits.torque_scale.reset();
+  options.limits.collision_margin_m.reset();
+  MujocoInverseDynamics dyn(Hrp2());
+  const FitResult all = FitTrajectory(ref, nullptr, Hrp2(), dyn, options);
+  ASSERT_TRUE(all.infeasible.empty()) << all.infeasible.front();
+  EXPECT_TRUE(all.stats.converged) << all.stats.message;
+  // one part per optimized joint: all 16 but the two hands
+  EXPECT_THAT(all.stats.message, HasSubstr("16 parts: 16 Solve_Succeeded"));
+  double binding = 0.0;  // the limit must bind on a joint compared, or equal optima show nothing
+  for (const std::string joint : {"RARM_JOINT0", "LARM_JOINT2", "CHEST_JOINT0"}) {
+    FitOptions alone = options;
+    alone.joints = {joint};
+    const FitResult one = FitTrajectory(ref, nullptr, Hrp2(), dyn, alone);
+    ASSERT_TRUE(one.stats.converged) << joint << ": " << one.stats.message;
+    for (const JointCertificate& jc : one.certificate.joints)
+      if (jc.joint == joint) binding = std::max(binding, jc.velocity.ratio);
+    const auto column = [&](const CubicSpline& s) {
+      const auto& names = s.joint_names();
+      return s.control_points().col(std::find(names.begin(), names.end(), joint) - names.begin());
+    };
+    EXPECT_LE((column(all.spline) - column(one.spline)).lpNorm<Eigen::Infinity>(), 1e-12) << joint;
+  }
+  EXPECT_GT(binding, 0.999);
+}
+
+TEST(IpoptFitTest, SolvesAPassWithTorqueRowsAsOne) {
+  // a torque row reads every joint of its chain: the torque pass is one NLP
+  const JointTrajectory& ref = SalsaLeadWindow();
+  FitOptions options;
+  options.solver = SolverKind::kIpopt;
+  options.limits.velocity_scale = 0.8;
+  options.limits.torque_scale = 0.6;
+  options.limits.collision_margin_m.reset();
+  MujocoInverseDynamics dyn(Hrp2());
+  const FitResult fit = FitTrajectory(ref, nullptr, Hrp2(), dyn, options);
+  EXPECT_TRUE(fit.stats.converged) << fit.stats.message;
+  EXPECT_GE(fit.stats.outer_iterations, 2);  // the velocity pass, then the torque pass
+  EXPECT_THAT(fit.stats.message, Not(HasSubstr("parts"))) << fit.stats.message;
 }
 
 TEST(IpoptFitTest, ReachesAlmsObjectiveOnTheSalsaLead) {
