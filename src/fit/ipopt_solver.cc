@@ -519,7 +519,7 @@ class IpoptFit {
       const std::vector<std::vector<int>> parts = Parts(cons, &part_of);
       std::map<std::string, int> statuses;
       double objective = 0.0;
-      int torque_samples = 0;
+      int torque_samples = 0, pass_iterations = 0;
       solved = true;
       for (size_t k = 0; k < parts.size(); ++k) {
         if (BudgetSpent(out)) {  // the parts left keep their start
@@ -532,6 +532,7 @@ class IpoptFit {
           if (part_of[i] == static_cast<int>(k)) part_cons.push_back(cons[i]);
         const PartResult r = SolvePart(std::move(part_cons), parts[k], warm, out, &x, &z_lower, &z_upper, &multipliers);
         out.inner_iterations += r.iterations;
+        pass_iterations += r.iterations;
         solved = solved && r.solved;
         ++statuses[r.message];
         objective += r.objective;
@@ -540,8 +541,8 @@ class IpoptFit {
       out.outer_iterations = pass;
       message = PassMessage(statuses, parts.size());
       if (trace_)
-        std::fprintf(stderr, "ipopt pass %d: %zu constraints (%d torque samples) in %zu parts, %s, objective %.12g, %.2f s\n",
-                     pass, cons.size(), torque_samples, parts.size(), message.c_str(), objective,
+        std::fprintf(stderr, "ipopt pass %d: %zu constraints (%d torque samples) in %zu parts, %d iterations, %s, objective %.12g, %.2f s\n",
+                     pass, cons.size(), torque_samples, parts.size(), pass_iterations, message.c_str(), objective,
                      std::chrono::duration<double>(std::chrono::steady_clock::now() - clock).count());
       warm = solved;
       // check every sample; what broke its target outside the problem joins
@@ -722,15 +723,18 @@ class IpoptFit {
       o.SetNumericValue("warm_start_slack_bound_frac", 1e-9);
       o.SetNumericValue("warm_start_mult_bound_push", 1e-9);
       o.SetNumericValue("mu_init", 1e-6);
-      // A warm pass starts next to its optimum at mu 1e-6: the monotone
-      // (Fiacco-McCormick) update takes it down without the adaptive
-      // strategy's extra solves per iteration (salsa lead looped to 60 s,
-      // velocity 0.8 + torque 1.0, its torque pass: 3.9 -> 1.7 s, the same
-      // objective to 3e-8). Not beside collision rows, whose gradients jump
-      // where the closest features switch: there the salsa lead's torque
-      // pass at every default limit ran out of its 3000 iterations (205 s)
-      // where adaptive takes 4.6 s.
-      if (!collision_rows) o.SetStringValue("mu_strategy", "monotone");
+      // A cold fit's warm pass starts next to its optimum at mu 1e-6: the
+      // monotone (Fiacco-McCormick) update takes it down without the
+      // adaptive strategy's extra solves per iteration (salsa lead looped
+      // to 60 s, velocity 0.8 + torque 1.0, its torque pass: 3.9 -> 2.0 s,
+      // the same objective to 3e-8). Not beside collision rows, whose
+      // gradients jump where the closest features switch: there the salsa
+      // lead's torque pass at every default limit ran out of its 3000
+      // iterations (205 s) where adaptive takes 4.6 s. Nor in a refit: on
+      // bench/solver_bench's refinement row the level-2 refit then spent
+      // its refine.refit_iterations and ended 0.7% higher (569.245 against
+      // 565.279 in 867 iterations with adaptive).
+      if (!collision_rows && !in_.warm_start) o.SetStringValue("mu_strategy", "monotone");
     }
   }
 
