@@ -20,7 +20,7 @@ namespace odori {
 struct FitStats {
   std::string solver;          // "alm" | "ipopt" | "thesis" | "none"
   int outer_iterations = 0;    // augmented Lagrangian rounds (alm)
-  int inner_iterations = 0;    // Ceres iterations summed
+  int inner_iterations = 0;    // Ceres iterations summed (ipopt: IPOPT iterations, a pass in parts counting its longest)
   double solve_time_s = 0.0;
   double rms_error_rad = 0.0;  // over optimized joints and all 200 Hz samples
   double max_error_rad = 0.0;

@@ -522,22 +522,23 @@ class IpoptFit {
       int torque_samples = 0, pass_iterations = 0;
       solved = true;
       for (size_t k = 0; k < parts.size(); ++k) {
-        if (BudgetSpent(out)) {  // the parts left keep their start
-          solved = false;
-          ++statuses["not started, budget spent"];
-          continue;
-        }
         std::vector<Constraint> part_cons;
         for (size_t i = 0; i < cons.size(); ++i)
           if (part_of[i] == static_cast<int>(k)) part_cons.push_back(cons[i]);
         const PartResult r = SolvePart(std::move(part_cons), parts[k], warm, out, &x, &z_lower, &z_upper, &multipliers);
-        out.inner_iterations += r.iterations;
-        pass_iterations += r.iterations;
+        pass_iterations = std::max(pass_iterations, r.iterations);
         solved = solved && r.solved;
         ++statuses[r.message];
         objective += r.objective;
         torque_samples += r.torque_samples;
       }
+      // The parts of a pass run side by side, so the pass counts its longest
+      // part, as one IPOPT over all of them takes at least as many: every
+      // part has the budget left at the start of the pass. Summed, the
+      // refits of experiments/bandai/velocity_0.8_hierarchical.yaml spent
+      // refine.refit_iterations at both levels and left self-collisions of
+      // up to 4.5 cm to the blend.
+      out.inner_iterations += pass_iterations;
       out.outer_iterations = pass;
       message = PassMessage(statuses, parts.size());
       if (trace_)

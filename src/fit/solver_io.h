@@ -26,14 +26,15 @@ struct SolverInput {
   // true: x0 is a certified spline (refinement), so every limit is in the
   // problem from the first round; false: x0 is the unconstrained fit.
   bool warm_start = false;
-  // ipopt: IPOPT iterations over all passes (FitStart::ipopt_iterations); 0 = none
+  // ipopt: IPOPT iterations over all passes, as SolverOutput::inner_iterations
+  // counts them (FitStart::ipopt_iterations); 0 = none
   int iteration_budget = 0;
 };
 
 struct SolverOutput {
   std::vector<double> x;  // unknowns of the layout
   int outer_iterations = 0;
-  int inner_iterations = 0;
+  int inner_iterations = 0;  // alm: Ceres iterations; ipopt: IPOPT iterations, a pass in parts counting its longest
   bool converged = false;
   bool iteration_budget_spent = false;  // ipopt: SolverInput::iteration_budget reached
   std::string message;

@@ -98,7 +98,8 @@ double Objective(const JointTrajectory& ref, const FitResult& fit, const FitOpti
 
 TEST(IpoptFitTest, SolvesTheJointsOfAnUncoupledPassApartAtTheirOwnOptima) {
   // velocity alone ties no joint to another: the pass is solved one joint
-  // at a time, and each joint ends where a fit of that joint alone ends
+  // at a time, each joint ends where a fit of that joint alone ends, and
+  // the pass counts the iterations of its longest part
   const JointTrajectory& ref = SalsaLeadWindow();
   FitOptions options;
   options.solver = SolverKind::kIpopt;
@@ -111,12 +112,18 @@ TEST(IpoptFitTest, SolvesTheJointsOfAnUncoupledPassApartAtTheirOwnOptima) {
   EXPECT_TRUE(all.stats.converged) << all.stats.message;
   // one part per optimized joint: all 16 but the two hands
   EXPECT_THAT(all.stats.message, HasSubstr("16 parts: 16 Solve_Succeeded"));
-  double binding = 0.0;  // the limit must bind on a joint compared, or equal optima show nothing
-  for (const std::string joint : {"RARM_JOINT0", "LARM_JOINT2", "CHEST_JOINT0"}) {
+  EXPECT_EQ(all.stats.outer_iterations, 1);
+  double binding = 0.0;  // the limit must bind somewhere, or equal optima show little
+  int longest = 0, total = 0, fitted = 0;
+  for (const std::string& joint : all.spline.joint_names()) {
+    if (joint == "RARM_JOINT6" || joint == "LARM_JOINT6") continue;  // the hands
     FitOptions alone = options;
     alone.joints = {joint};
     const FitResult one = FitTrajectory(ref, nullptr, Hrp2(), dyn, alone);
     ASSERT_TRUE(one.stats.converged) << joint << ": " << one.stats.message;
+    ++fitted;
+    longest = std::max(longest, one.stats.inner_iterations);
+    total += one.stats.inner_iterations;
     for (const JointCertificate& jc : one.certificate.joints)
       if (jc.joint == joint) binding = std::max(binding, jc.velocity.ratio);
     const auto column = [&](const CubicSpline& s) {
@@ -125,7 +132,10 @@ TEST(IpoptFitTest, SolvesTheJointsOfAnUncoupledPassApartAtTheirOwnOptima) {
     };
     EXPECT_LE((column(all.spline) - column(one.spline)).lpNorm<Eigen::Infinity>(), 1e-12) << joint;
   }
+  EXPECT_EQ(fitted, 16);
   EXPECT_GT(binding, 0.999);
+  EXPECT_EQ(all.stats.inner_iterations, longest);
+  EXPECT_LT(longest, total);
 }
 
 TEST(IpoptFitTest, SolvesAPassWithTorqueRowsAsOne) {
