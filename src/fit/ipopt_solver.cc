@@ -630,13 +630,19 @@ class IpoptFit {
   // Each part is solved alone: one IPOPT over all of them takes one step
   // length and one barrier parameter for all, held back by the worst part.
   // Salsa lead looped to 60 s, velocity 0.8, cold: 176 iterations together;
-  // RARM_JOINT0, LARM_JOINT2, CHEST_JOINT0 alone 36, 15, 9. Returns the
-  // parts' unknowns (ascending, parts ordered by their first unknown) and in
-  // part_of each constraint's part.
+  // RARM_JOINT0, LARM_JOINT2, CHEST_JOINT0 alone 36, 15, 9. A pass with
+  // collision rows stays whole: every part evaluates the whole collision
+  // family, and the demo's refits in parts (27-38 of them) took 173-305
+  // iterations in their longest part where whole they took 20-113
+  // (refinement 5.2 -> 16.3 s). Returns the parts' unknowns (ascending,
+  // parts ordered by their first unknown) and in part_of each
+  // constraint's part.
   std::vector<std::vector<int>> Parts(const std::vector<Constraint>& cons, std::vector<int>* part_of) const {
     const int n = p_.layout.num_vars;
+    const bool whole = std::any_of(cons.begin(), cons.end(),
+                                   [](const Constraint& c) { return c.kind == Constraint::kCollision; });
     std::vector<int> root(n);
-    for (int v = 0; v < n; ++v) root[v] = v;
+    for (int v = 0; v < n; ++v) root[v] = whole ? 0 : v;
     auto find = [&](int v) {
       while (root[v] != v) v = root[v] = root[root[v]];
       return v;

@@ -153,6 +153,22 @@ TEST(IpoptFitTest, SolvesAPassWithTorqueRowsAsOne) {
   EXPECT_THAT(fit.stats.message, Not(HasSubstr("parts"))) << fit.stats.message;
 }
 
+TEST(IpoptFitTest, SolvesAPassWithCollisionRowsAsOne) {
+  // every part would evaluate the whole collision family: a pass with
+  // collision rows stays one NLP, even where no pair ties two joints
+  const JointTrajectory& ref = SalsaLeadWindow();
+  FitOptions options;
+  options.solver = SolverKind::kIpopt;
+  options.limits.velocity_scale = 0.8;
+  options.limits.torque_scale.reset();
+  ASSERT_TRUE(options.limits.collision_margin_m.has_value());
+  MujocoInverseDynamics dyn(Hrp2());
+  const FitResult fit = FitTrajectory(ref, nullptr, Hrp2(), dyn, options);
+  EXPECT_TRUE(fit.stats.converged) << fit.stats.message;
+  ASSERT_FALSE(fit.certificate.collision.pairs.empty());  // pairs were checked
+  EXPECT_THAT(fit.stats.message, Not(HasSubstr("parts"))) << fit.stats.message;
+}
+
 TEST(IpoptFitTest, ReachesAlmsObjectiveOnTheSalsaLead) {
   // 3 s of the salsa lead, velocity 0.8 and torque 0.6 (so that torque
   // binds), no collision limit: the collision distances make the problem
