@@ -525,7 +525,7 @@ class IpoptFit {
         std::vector<Constraint> part_cons;
         for (size_t i = 0; i < cons.size(); ++i)
           if (part_of[i] == static_cast<int>(k)) part_cons.push_back(cons[i]);
-        const PartResult r = SolvePart(std::move(part_cons), parts[k], warm, out, &x, &z_lower, &z_upper, &multipliers);
+        const PartResult r = SolvePart(std::move(part_cons), parts[k], warm, IterationsLeft(out), &x, &z_lower, &z_upper, &multipliers);
         pass_iterations = std::max(pass_iterations, r.iterations);
         solved = solved && r.solved;
         ++statuses[r.message];
@@ -591,7 +591,7 @@ class IpoptFit {
   // multipliers of earlier passes; writes its unknowns of x, z_lower and
   // z_upper and its constraints' multipliers.
   PartResult SolvePart(std::vector<Constraint> cons, const std::vector<int>& unknowns, bool warm,
-                       const SolverOutput& so_far, std::vector<double>* x, std::vector<double>* z_lower,
+                       int max_iterations, std::vector<double>* x, std::vector<double>* z_lower,
                        std::vector<double>* z_upper, std::map<Key, double>* multipliers) {
     std::vector<double> lambda(cons.size(), 0.0);
     for (size_t i = 0; i < cons.size(); ++i)
@@ -606,8 +606,7 @@ class IpoptFit {
         new FitTnlp(p_, collision_.get(), group_, std::move(cons), unknowns, x, z_lower,
                     z_upper, &lambda);
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-    const int left = in_.iteration_budget > 0 ? in_.iteration_budget - so_far.inner_iterations : kMaxIterations;
-    SetOptions(*app->Options(), warm, collision_rows, std::min(kMaxIterations, left));
+    SetOptions(*app->Options(), warm, collision_rows, max_iterations);
     // no ipopt.opt from the working directory (fixed options); a file for
     // development experiments only through ODORI_IPOPT_OPTIONS
     const char* file = std::getenv("ODORI_IPOPT_OPTIONS");
@@ -639,10 +638,14 @@ class IpoptFit {
   // constraint's part.
   std::vector<std::vector<int>> Parts(const std::vector<Constraint>& cons, std::vector<int>* part_of) const {
     const int n = p_.layout.num_vars;
-    const bool whole = std::any_of(cons.begin(), cons.end(),
-                                   [](const Constraint& c) { return c.kind == Constraint::kCollision; });
+    if (std::any_of(cons.begin(), cons.end(), [](const Constraint& c) { return c.kind == Constraint::kCollision; })) {
+      part_of->assign(cons.size(), 0);
+      std::vector<int> all(n);
+      for (int v = 0; v < n; ++v) all[v] = v;
+      return {all};
+    }
     std::vector<int> root(n);
-    for (int v = 0; v < n; ++v) root[v] = whole ? 0 : v;
+    for (int v = 0; v < n; ++v) root[v] = v;
     auto find = [&](int v) {
       while (root[v] != v) v = root[v] = root[root[v]];
       return v;
@@ -678,6 +681,13 @@ class IpoptFit {
     for (const auto& [status, count] : statuses) m += " " + std::to_string(count) + " " + status + ",";
     m.pop_back();
     return m;
+  }
+
+  // IPOPT iterations a part may take: kMaxIterations, or what is left of
+  // SolverInput::iteration_budget after the passes so far
+  int IterationsLeft(const SolverOutput& out) const {
+    return in_.iteration_budget > 0 ? std::min(kMaxIterations, in_.iteration_budget - out.inner_iterations)
+                                    : kMaxIterations;
   }
 
   // SolverInput::iteration_budget reached by the passes so far

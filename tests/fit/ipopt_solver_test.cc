@@ -2,6 +2,7 @@
 // against alm on the same problems.
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <random>
 
 #include <Eigen/Dense>
@@ -96,16 +97,23 @@ double Objective(const JointTrajectory& ref, const FitResult& fit, const FitOpti
   return sum;
 }
 
+// ipopt on the salsa lead window at velocity 0.8 and torque `torque`
+// (none: off), the collision limit on or off
+FitOptions WindowOptions(std::optional<double> torque, bool collision) {
+  FitOptions options;
+  options.solver = SolverKind::kIpopt;
+  options.limits.velocity_scale = 0.8;
+  options.limits.torque_scale = torque;
+  if (!collision) options.limits.collision_margin_m.reset();
+  return options;
+}
+
 TEST(IpoptFitTest, SolvesTheJointsOfAnUncoupledPassApartAtTheirOwnOptima) {
   // velocity alone ties no joint to another: the pass is solved one joint
   // at a time, each joint ends where a fit of that joint alone ends, and
   // the pass counts the iterations of its longest part
   const JointTrajectory& ref = SalsaLeadWindow();
-  FitOptions options;
-  options.solver = SolverKind::kIpopt;
-  options.limits.velocity_scale = 0.8;
-  options.limits.torque_scale.reset();
-  options.limits.collision_margin_m.reset();
+  const FitOptions options = WindowOptions(std::nullopt, false);
   MujocoInverseDynamics dyn(Hrp2());
   const FitResult all = FitTrajectory(ref, nullptr, Hrp2(), dyn, options);
   ASSERT_TRUE(all.infeasible.empty()) << all.infeasible.front();
@@ -141,11 +149,7 @@ TEST(IpoptFitTest, SolvesTheJointsOfAnUncoupledPassApartAtTheirOwnOptima) {
 TEST(IpoptFitTest, SolvesAPassWithTorqueRowsAsOne) {
   // a torque row reads every joint of its chain: the torque pass is one NLP
   const JointTrajectory& ref = SalsaLeadWindow();
-  FitOptions options;
-  options.solver = SolverKind::kIpopt;
-  options.limits.velocity_scale = 0.8;
-  options.limits.torque_scale = 0.6;
-  options.limits.collision_margin_m.reset();
+  const FitOptions options = WindowOptions(0.6, false);
   MujocoInverseDynamics dyn(Hrp2());
   const FitResult fit = FitTrajectory(ref, nullptr, Hrp2(), dyn, options);
   EXPECT_TRUE(fit.stats.converged) << fit.stats.message;
@@ -157,10 +161,7 @@ TEST(IpoptFitTest, SolvesAPassWithCollisionRowsAsOne) {
   // every part would evaluate the whole collision family: a pass with
   // collision rows stays one NLP, even where no pair ties two joints
   const JointTrajectory& ref = SalsaLeadWindow();
-  FitOptions options;
-  options.solver = SolverKind::kIpopt;
-  options.limits.velocity_scale = 0.8;
-  options.limits.torque_scale.reset();
+  const FitOptions options = WindowOptions(std::nullopt, true);
   ASSERT_TRUE(options.limits.collision_margin_m.has_value());
   MujocoInverseDynamics dyn(Hrp2());
   const FitResult fit = FitTrajectory(ref, nullptr, Hrp2(), dyn, options);
