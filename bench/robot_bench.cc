@@ -72,13 +72,15 @@ void BM_ComputeWithColumnDerivatives(benchmark::State& state) {
   for (int i = 0; i < Robot().num_joints(); ++i)
     if (Robot().joints()[i].name.rfind("RARM_", 0) == 0) arm.push_back(i);
   Eigen::VectorXd tau;
-  Eigen::MatrixXd dq, dqd;
+  Eigen::MatrixXd dq, dqd, mass;
   int k = 0;
   for (auto _ : state) {
     if (state.range(0) == 0) {
-      dynamics.ComputeWithColumnDerivatives(q[k], qd[k], qdd[k], arm, &tau, &dq, &dqd);
+      dynamics.ComputeWithColumnDerivatives(q[k], qd[k], qdd[k], arm, &tau, &dq, &dqd,
+                                            InverseDynamics::kDefaultDerivativeStep, &mass);
     } else {
-      dynamics.InverseDynamics::ComputeWithColumnDerivatives(q[k], qd[k], qdd[k], arm, &tau, &dq, &dqd);
+      dynamics.InverseDynamics::ComputeWithColumnDerivatives(q[k], qd[k], qdd[k], arm, &tau, &dq, &dqd,
+                                                             InverseDynamics::kDefaultDerivativeStep, &mass);
     }
     benchmark::DoNotOptimize(dq.data());
     k = (k + 1) % kStates;

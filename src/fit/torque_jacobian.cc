@@ -5,43 +5,44 @@
 
 namespace odori::fit_internal {
 
+namespace {
+
+// The columns `columns` of m.
+Eigen::MatrixXd ColumnsOf(const Eigen::MatrixXd& m, const std::vector<int>& columns) {
+  Eigen::MatrixXd out(m.rows(), static_cast<Eigen::Index>(columns.size()));
+  for (size_t c = 0; c < columns.size(); ++c) out.col(static_cast<Eigen::Index>(c)) = m.col(columns[c]);
+  return out;
+}
+
+}  // namespace
+
 void TorqueAndPartials(InverseDynamics& dynamics, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                        const Eigen::VectorXd& qdd, const std::vector<int>& columns, Eigen::VectorXd* tau,
                        Eigen::MatrixXd* dtau_dq, Eigen::MatrixXd* dtau_dqd, Eigen::MatrixXd* mass) {
-  const int nc = static_cast<int>(columns.size());
+  Eigen::MatrixXd m;  // ∂τ/∂q̈ = M(q), exact
   if (!dtau_dq && !dtau_dqd) {
     if (tau) *tau = dynamics.Compute(q, qd, qdd);
+    if (mass) m = dynamics.MassMatrix(q);
   } else {
     // ∂τ/∂q and ∂τ/∂q̇ by forward differences (InverseDynamics::ComputeWithDerivatives)
     Eigen::VectorXd tau0;
     Eigen::MatrixXd dq, dqd;
-    dynamics.ComputeWithDerivatives(q, qd, qdd, &tau0, &dq, &dqd, kTorqueFdStep);
+    dynamics.ComputeWithDerivatives(q, qd, qdd, &tau0, &dq, &dqd, kTorqueFdStep, mass ? &m : nullptr);
     if (tau) *tau = tau0;
-    const int n = static_cast<int>(tau0.size());
-    if (dtau_dq) dtau_dq->resize(n, nc);
-    if (dtau_dqd) dtau_dqd->resize(n, nc);
-    for (int c = 0; c < nc; ++c) {
-      if (dtau_dq) dtau_dq->col(c) = dq.col(columns[c]);
-      if (dtau_dqd) dtau_dqd->col(c) = dqd.col(columns[c]);
-    }
+    if (dtau_dq) *dtau_dq = ColumnsOf(dq, columns);
+    if (dtau_dqd) *dtau_dqd = ColumnsOf(dqd, columns);
   }
-  // ∂τ/∂q̈ = M(q), exact
-  if (mass) {
-    const Eigen::MatrixXd m = dynamics.MassMatrix(q);
-    mass->resize(m.rows(), nc);
-    for (int c = 0; c < nc; ++c) mass->col(c) = m.col(columns[c]);
-  }
+  if (mass) *mass = ColumnsOf(m, columns);
 }
 
 void TorqueAndPartialsOfColumns(InverseDynamics& dynamics, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                 const Eigen::VectorXd& qdd, const std::vector<int>& columns, Eigen::VectorXd* tau,
                                 Eigen::MatrixXd* dtau_dq, Eigen::MatrixXd* dtau_dqd, Eigen::MatrixXd* mass) {
   Eigen::VectorXd tau0;
-  dynamics.ComputeWithColumnDerivatives(q, qd, qdd, columns, &tau0, dtau_dq, dtau_dqd, kTorqueFdStep);
+  Eigen::MatrixXd m;
+  dynamics.ComputeWithColumnDerivatives(q, qd, qdd, columns, &tau0, dtau_dq, dtau_dqd, kTorqueFdStep, &m);
   if (tau) *tau = tau0;
-  const Eigen::MatrixXd m = dynamics.MassMatrix(q);
-  mass->resize(m.rows(), static_cast<Eigen::Index>(columns.size()));
-  for (size_t c = 0; c < columns.size(); ++c) mass->col(static_cast<Eigen::Index>(c)) = m.col(columns[c]);
+  *mass = ColumnsOf(m, columns);
 }
 
 Eigen::MatrixXd ChainRuleJacobian(const Eigen::MatrixXd& dtau_dq, const Eigen::MatrixXd& dtau_dqd,

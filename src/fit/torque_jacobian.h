@@ -3,8 +3,8 @@
 //   dτ/dp = ∂τ/∂q · B0 + ∂τ/∂q̇ · B1 + M(q) · B2
 // where B0, B1, B2 are the basis weights of q, q̇, q̈ (thesis eqs. 3.9-3.11).
 // Only ∂τ/∂q and ∂τ/∂q̇ are finite differences (forward, step kTorqueFdStep,
-// through InverseDynamics::ComputeWithDerivatives); M(q) comes from
-// InverseDynamics::MassMatrix, which is exact because τ is affine in q̈.
+// through InverseDynamics::ComputeWithDerivatives); M(q), exact because τ is
+// affine in q̈, comes with them (their `mass` output).
 #pragma once
 
 #include <vector>
@@ -28,10 +28,10 @@ void TorqueAndPartials(InverseDynamics& dynamics, const Eigen::VectorXd& q, cons
                        Eigen::MatrixXd* dtau_dq, Eigen::MatrixXd* dtau_dqd, Eigen::MatrixXd* mass);
 
 // As TorqueAndPartials, but the finite differences only over `columns`
-// (InverseDynamics::ComputeWithColumnDerivatives: columns.size() + 1 full
-// inverse dynamics calls and as many velocity-stage ones, instead of n + 1
-// and n). Cheaper when few joints have unknowns at a sample (refinement
-// windows, an arm's torque rows); alm keeps TorqueAndPartials.
+// (InverseDynamics::ComputeWithColumnDerivatives: 2 columns.size() + 1
+// torques instead of 2 n + 1). Cheaper when few joints have unknowns at a
+// sample (refinement windows, an arm's torque rows); alm keeps
+// TorqueAndPartials.
 void TorqueAndPartialsOfColumns(InverseDynamics& dynamics, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                 const Eigen::VectorXd& qdd, const std::vector<int>& columns, Eigen::VectorXd* tau,
                                 Eigen::MatrixXd* dtau_dq, Eigen::MatrixXd* dtau_dqd, Eigen::MatrixXd* mass);

@@ -30,17 +30,19 @@ class InverseDynamics {
   // *dtau_dqd [N m s/rad]. Resizes the outputs to n and n x n. The derivative
   // with respect to qdd is MassMatrix(q), exactly. Truncation error is
   // O(step); the default step balances it against rounding for torques of
-  // order 1-100 N m. This default calls Compute 2n + 1 times; implementations
-  // may override it with something faster that returns the same values.
+  // order 1-100 N m. `mass` (optional): MassMatrix(q), which an
+  // implementation may have at hand from computing tau. This default calls
+  // Compute 2n + 1 times; implementations may override it with something
+  // faster that returns the same values.
   static constexpr double kDefaultDerivativeStep = 1e-7;
   virtual void ComputeWithDerivatives(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                       const Eigen::VectorXd& qdd, Eigen::VectorXd* tau,
                                       Eigen::MatrixXd* dtau_dq, Eigen::MatrixXd* dtau_dqd,
-                                      double step = kDefaultDerivativeStep) {
+                                      double step = kDefaultDerivativeStep, Eigen::MatrixXd* mass = nullptr) {
     std::vector<int> all(num_joints());
     for (int i = 0; i < num_joints(); ++i) all[i] = i;
     // the generic columns, not an override's: this is the reference the overrides are tested against
-    InverseDynamics::ComputeWithColumnDerivatives(q, qd, qdd, all, tau, dtau_dq, dtau_dqd, step);
+    InverseDynamics::ComputeWithColumnDerivatives(q, qd, qdd, all, tau, dtau_dq, dtau_dqd, step, mass);
   }
 
   // As ComputeWithDerivatives over the joints in `columns` only: column c of
@@ -49,8 +51,10 @@ class InverseDynamics {
   virtual void ComputeWithColumnDerivatives(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                             const Eigen::VectorXd& qdd, const std::vector<int>& columns,
                                             Eigen::VectorXd* tau, Eigen::MatrixXd* dtau_dq,
-                                            Eigen::MatrixXd* dtau_dqd, double step = kDefaultDerivativeStep) {
+                                            Eigen::MatrixXd* dtau_dqd, double step = kDefaultDerivativeStep,
+                                            Eigen::MatrixXd* mass = nullptr) {
     const int nc = static_cast<int>(columns.size());
+    if (mass) *mass = MassMatrix(q);
     *tau = Compute(q, qd, qdd);
     dtau_dq->resize(tau->size(), nc);
     dtau_dqd->resize(tau->size(), nc);

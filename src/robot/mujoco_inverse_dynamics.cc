@@ -87,7 +87,7 @@ Eigen::VectorXd MujocoInverseDynamics::Compute(const Eigen::VectorXd& q, const E
 
   // thesis eq. (5.18): tau = M(q) qdd + c(q, qd) with rotor inertia Ia qdd in M;
   // (the servo damping was removed from the model copy above)
-  mj_inverse(model_.get(), data_);
+  Torque(true);
   Eigen::VectorXd tau(n);
   for (int i = 0; i < n; ++i) tau[i] = data_->qfrc_inverse[joints[i].dof_adr];
   return tau;
@@ -101,6 +101,11 @@ Eigen::MatrixXd MujocoInverseDynamics::MassMatrix(const Eigen::VectorXd& q) {
   mj_kinematics(m, data_);
   mj_comPos(m, data_);
   mj_crb(m, data_);
+  return MassOfData();
+}
+
+Eigen::MatrixXd MujocoInverseDynamics::MassOfData() const {
+  const mjModel* m = model_.get();
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> full(m->nv, m->nv);
   mj_fullM(m, full.data(), data_->qM);
 
@@ -116,17 +121,43 @@ Eigen::MatrixXd MujocoInverseDynamics::MassMatrix(const Eigen::VectorXd& q) {
 void MujocoInverseDynamics::ComputeWithDerivatives(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                                    const Eigen::VectorXd& qdd, Eigen::VectorXd* tau,
                                                    Eigen::MatrixXd* dtau_dq, Eigen::MatrixXd* dtau_dqd,
-                                                   double step) {
+                                                   double step, Eigen::MatrixXd* mass) {
   std::vector<int> all(robot_.num_joints());
   for (int i = 0; i < robot_.num_joints(); ++i) all[i] = i;
-  ComputeWithColumnDerivatives(q, qd, qdd, all, tau, dtau_dq, dtau_dqd, step);
+  ComputeWithColumnDerivatives(q, qd, qdd, all, tau, dtau_dq, dtau_dqd, step, mass);
+}
+
+// mj_inverse (MuJoCo 2.2.2, engine_inverse.c) also computes the camera,
+// tendon and actuator quantities, the inertia and its factor and the bias
+// forces, none of which its torque reads on this model copy (no tendons;
+// the constraint solver off, so qfrc_constraint is zero). This runs only the
+// functions the torque reads, on the same inputs, so it gives the same bits
+// (InverseDynamicsTest.FastDerivativesAreTheGenericOnesBitForBit):
+// kinematics and com positions (`position`), com velocities, passive forces,
+// then qfrc_inverse = rne + armature qacc - passive. A model with tendons
+// takes mj_inverse itself.
+void MujocoInverseDynamics::Torque(bool position) {
+  const mjModel* m = model_.get();
+  if (m->ntendon > 0) {
+    position ? mj_inverse(m, data_) : mj_inverseSkip(m, data_, mjSTAGE_POS, 1);
+    return;
+  }
+  if (position) {
+    mj_kinematics(m, data_);
+    mj_comPos(m, data_);
+  }
+  mj_comVel(m, data_);
+  mj_passive(m, data_);
+  mj_rne(m, data_, 1, data_->qfrc_inverse);
+  for (int i = 0; i < m->nv; ++i)
+    data_->qfrc_inverse[i] += m->dof_armature[i] * data_->qacc[i] - data_->qfrc_passive[i];
 }
 
 void MujocoInverseDynamics::ComputeWithColumnDerivatives(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                                          const Eigen::VectorXd& qdd, const std::vector<int>& columns,
                                                          Eigen::VectorXd* tau, Eigen::MatrixXd* dtau_dq,
-                                                         Eigen::MatrixXd* dtau_dqd, double step) {
-  const mjModel* m = model_.get();
+                                                         Eigen::MatrixXd* dtau_dqd, double step,
+                                                         Eigen::MatrixXd* mass) {
   const auto& joints = robot_.joints();
   const int n = robot_.num_joints();
   const int nc = static_cast<int>(columns.size());
@@ -134,8 +165,13 @@ void MujocoInverseDynamics::ComputeWithColumnDerivatives(const Eigen::VectorXd& 
     for (int i = 0; i < n; ++i) (*out)[i] = data_->qfrc_inverse[joints[i].dof_adr];
   };
 
-  // nominal torque; leaves the position stage of q in data_
+  // nominal torque; leaves the position stage of q in data_, from which
+  // mj_crb gives M(q) as MassMatrix does
   *tau = Compute(q, qd, qdd);
+  if (mass) {
+    mj_crb(model_.get(), data_);
+    *mass = MassOfData();
+  }
   dtau_dq->resize(n, nc);
   dtau_dqd->resize(n, nc);
   Eigen::VectorXd shifted(n);
@@ -144,7 +180,7 @@ void MujocoInverseDynamics::ComputeWithColumnDerivatives(const Eigen::VectorXd& 
   for (int c = 0; c < nc; ++c) {
     const int dof = joints[columns[c]].dof_adr;
     data_->qvel[dof] = qd[columns[c]] + step;
-    mj_inverseSkip(m, data_, mjSTAGE_POS, 1);
+    Torque(false);
     read_tau(&shifted);
     dtau_dqd->col(c) = (shifted - *tau) / step;
     data_->qvel[dof] = qd[columns[c]];
@@ -154,7 +190,7 @@ void MujocoInverseDynamics::ComputeWithColumnDerivatives(const Eigen::VectorXd& 
   for (int c = 0; c < nc; ++c) {
     const int adr = joints[columns[c]].qpos_adr;
     data_->qpos[adr] = q[columns[c]] + step;
-    mj_inverse(m, data_);
+    Torque(true);
     read_tau(&shifted);
     dtau_dq->col(c) = (shifted - *tau) / step;
     data_->qpos[adr] = q[columns[c]];

@@ -37,23 +37,27 @@ class MujocoInverseDynamics : public InverseDynamics {
                           const Eigen::VectorXd& qdd) override;
   Eigen::MatrixXd MassMatrix(const Eigen::VectorXd& q) override;
   std::unique_ptr<InverseDynamics> Clone() const override;
-  // Same values as the default, faster: the qd columns reuse the position
-  // stage (mj_inverseSkip), so it costs n + 1 full mj_inverse calls plus n
-  // velocity-stage ones.
+  // Same values as the default, bit for bit, faster: the qd columns reuse
+  // the position stage (Torque), and the mass matrix is that of the
+  // nominal state.
   void ComputeWithDerivatives(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                               const Eigen::VectorXd& qdd, Eigen::VectorXd* tau,
                               Eigen::MatrixXd* dtau_dq, Eigen::MatrixXd* dtau_dqd,
-                              double step = kDefaultDerivativeStep) override;
-  // Likewise over `columns`: columns.size() + 1 full calls and
-  // columns.size() velocity-stage ones.
+                              double step = kDefaultDerivativeStep, Eigen::MatrixXd* mass = nullptr) override;
+  // Likewise over `columns`.
   void ComputeWithColumnDerivatives(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                     const Eigen::VectorXd& qdd, const std::vector<int>& columns,
                                     Eigen::VectorXd* tau, Eigen::MatrixXd* dtau_dq, Eigen::MatrixXd* dtau_dqd,
-                                    double step = kDefaultDerivativeStep) override;
+                                    double step = kDefaultDerivativeStep, Eigen::MatrixXd* mass = nullptr) override;
 
  private:
   MujocoInverseDynamics(const RobotModel& robot, std::shared_ptr<const mjModel> model);
   void SetState(const Eigen::VectorXd& q, const char* caller);
+  // qfrc_inverse of the state in data_, from its positions (`position`) or
+  // from its velocities on: mj_inverse's torque, bit for bit (see the .cc).
+  void Torque(bool position);
+  // M(q) of the robot's joints from the inertia in data_ (mj_crb's qM).
+  Eigen::MatrixXd MassOfData() const;
 
   const RobotModel& robot_;
   std::shared_ptr<const mjModel> model_;  // constraint-free copy, shared by clones

@@ -24,7 +24,6 @@ using ::testing::HasSubstr;
 constexpr double kGravityRelTolerance = 1e-6;   // the bound
 constexpr double kRoundTripTolerance = 1e-8;    // [rad/s^2], the bound
 constexpr double kLinearityTolerance = 1e-9;    // [N m], tau is affine in qdd, odd part linear in qd
-constexpr double kDerivativeRoundingTolerance = 1e-6;  // [N m/rad], ~1e-13 N m / 1e-7 step
 constexpr double kCentralStep = 1e-5;                  // [rad], [rad/s]
 constexpr double kForwardDifferenceTolerance = 1e-4;   // [N m/rad], O(step) truncation
 constexpr double kGravity = 9.81;               // [m/s^2], MuJoCo's default
@@ -254,19 +253,59 @@ TEST_F(InverseDynamicsTest, ContactsAndJointLimitsDoNotEnterTheTorque) {
   mj_deleteData(d);
 }
 
-TEST_F(InverseDynamicsTest, FastDerivativesEqualTheGenericFiniteDifferences) {
-  std::mt19937 rng(17);
+// Compute runs only the MuJoCo functions the torque reads (Torque): the
+// same bits as mj_inverse on the free-space copy of the model, rebuilt here
+// as mujoco_inverse_dynamics.cc describes it (constraints, contact, limits
+// and sensors off; no damping on a servoed joint).
+TEST_F(InverseDynamicsTest, ComputeIsMjInverseBitForBit) {
+  mjModel* m = mj_copyModel(nullptr, robot_.model());
+  m->opt.disableflags |= mjDSBL_CONSTRAINT | mjDSBL_CONTACT | mjDSBL_LIMIT | mjDSBL_SENSOR;
+  for (const JointInfo& joint : robot_.joints())
+    if (joint.actuator_id >= 0 && joint.kp > 0.0) m->dof_damping[joint.dof_adr] = 0.0;
+  mjData* d = mj_makeData(m);
+  std::mt19937 rng(31);
+  for (int trial = 0; trial < 20; ++trial) {
+    const State s = RandomState(robot_, rng);
+    const Eigen::VectorXd tau = dynamics_.Compute(s.q, s.qd, s.qdd);
+    mju_copy(d->qpos, m->qpos0, m->nq);
+    mju_zero(d->qvel, m->nv);
+    mju_zero(d->qacc, m->nv);
+    for (int i = 0; i < robot_.num_joints(); ++i) {
+      const JointInfo& joint = robot_.joints()[i];
+      d->qpos[joint.qpos_adr] = s.q[i];
+      d->qvel[joint.dof_adr] = s.qd[i];
+      d->qacc[joint.dof_adr] = s.qdd[i];
+    }
+    mj_inverse(m, d);
+    for (int i = 0; i < robot_.num_joints(); ++i)
+      EXPECT_EQ(tau[i], d->qfrc_inverse[robot_.joints()[i].dof_adr]) << robot_.joints()[i].name << " trial " << trial;
+    EXPECT_GT(tau.cwiseAbs().maxCoeff(), 0.0);
+  }
+  mj_deleteData(d);
+  mj_deleteModel(m);
+}
+
+// The override recomputes only what the torque reads (ShiftedTorque): the
+// same MuJoCo functions on the same inputs as the generic default's full
+// mj_inverse per shifted state, so the same differences bit for bit; and
+// its mass matrix is MassMatrix(q)'s.
+TEST_F(InverseDynamicsTest, FastDerivativesAreTheGenericOnesBitForBit) {
+  std::mt19937 rng(29);
   for (int trial = 0; trial < 5; ++trial) {
     const State s = RandomState(robot_, rng);
     Eigen::VectorXd tau, tau_generic;
-    Eigen::MatrixXd dq, dqd, dq_generic, dqd_generic;
-    dynamics_.ComputeWithDerivatives(s.q, s.qd, s.qdd, &tau, &dq, &dqd);
-    dynamics_.InverseDynamics::ComputeWithDerivatives(s.q, s.qd, s.qdd, &tau_generic, &dq_generic, &dqd_generic);
-    EXPECT_EQ(tau, dynamics_.Compute(s.q, s.qd, s.qdd));
+    Eigen::MatrixXd dq, dqd, mass, dq_generic, dqd_generic, mass_generic;
+    dynamics_.ComputeWithDerivatives(s.q, s.qd, s.qdd, &tau, &dq, &dqd, InverseDynamics::kDefaultDerivativeStep,
+                                     &mass);
+    dynamics_.InverseDynamics::ComputeWithDerivatives(s.q, s.qd, s.qdd, &tau_generic, &dq_generic, &dqd_generic,
+                                                      InverseDynamics::kDefaultDerivativeStep, &mass_generic);
     EXPECT_EQ(tau, tau_generic);
-    // the same differences of the same torques: equal up to rounding / step
-    EXPECT_LT((dq - dq_generic).cwiseAbs().maxCoeff(), kDerivativeRoundingTolerance);
-    EXPECT_LT((dqd - dqd_generic).cwiseAbs().maxCoeff(), kDerivativeRoundingTolerance);
+    EXPECT_EQ(dq, dq_generic);
+    EXPECT_EQ(dqd, dqd_generic);
+    EXPECT_EQ(mass, dynamics_.MassMatrix(s.q));
+    EXPECT_EQ(mass_generic, mass);
+    EXPECT_GT(dq.cwiseAbs().maxCoeff(), 0.0);
+    EXPECT_GT(dqd.cwiseAbs().maxCoeff(), 0.0);
   }
 }
 
@@ -291,8 +330,8 @@ TEST_F(InverseDynamicsTest, ColumnDerivativesAreTheFullOnesColumns) {
     for (int c = 0; c < 3; ++c) {
       EXPECT_EQ(dq_c.col(c), dq.col(columns[c])) << c;
       EXPECT_EQ(dqd_c.col(c), dqd.col(columns[c])) << c;
-      EXPECT_LT((dq_generic.col(c) - dq_c.col(c)).cwiseAbs().maxCoeff(), kDerivativeRoundingTolerance) << c;
-      EXPECT_LT((dqd_generic.col(c) - dqd_c.col(c)).cwiseAbs().maxCoeff(), kDerivativeRoundingTolerance) << c;
+      EXPECT_EQ(dq_generic.col(c), dq_c.col(c)) << c;
+      EXPECT_EQ(dqd_generic.col(c), dqd_c.col(c)) << c;
     }
   }
 }
