@@ -132,7 +132,7 @@ void MujocoInverseDynamics::ComputeWithDerivatives(const Eigen::VectorXd& q, con
 // forces, none of which its torque reads on this model copy (no tendons;
 // the constraint solver off, so qfrc_constraint is zero). This runs only the
 // functions the torque reads, on the same inputs, so it gives the same bits
-// (InverseDynamicsTest.FastDerivativesAreTheGenericOnesBitForBit):
+// (InverseDynamicsTest.ComputeIsMjInverseBitForBit):
 // kinematics and com positions (`position`), com velocities, passive forces,
 // then qfrc_inverse = rne + armature qacc - passive. A model with tendons
 // takes mj_inverse itself.

@@ -1,5 +1,6 @@
-// InverseDynamics through MuJoCo's mj_inverse, which includes armature and
-// passive joint forces (mj_rne does not). Owns its mjData, so one instance per
+// InverseDynamics through MuJoCo: mj_inverse's torque, which includes armature
+// and passive joint forces (mj_rne alone does not), from only the functions
+// it reads (Torque). Owns its mjData, so one instance per
 // thread; Clone() makes another.
 //
 // The torque is free-space inverse dynamics, tau = M(q) qdd + c(q, qd) + g(q)
