@@ -504,6 +504,17 @@ class IpoptFit {
     // the start's torques come from velocities they remove.
     bool torque_pass = in_.warm_start || p_.constraints.empty();
     if (torque_pass) JoinNearTorque(x);
+    // A cold fit starts at the unconstrained one, and most of its span
+    // constraints stay far from their limits: they join when near (or, after
+    // a pass, when broken), as torque rows do. At every default limit, level
+    // 0 (`odori run --no-render --set refine.levels=0`), salsa lead 12.3 ->
+    // 7.2 s, Bandai 24.5 -> 17.1 s, the RMS error within 2e-4 of itself. Not
+    // in a refit, whose start is already at its limits: the level-2 window
+    // of bench/solver_bench, screened at 0.7, took 548 iterations against 236.
+    if (!in_.warm_start) {
+      span_in_.assign(p_.constraints.size(), false);
+      JoinNearSpans(x);
+    }
     if (collision_) {
       collision_->MeasureAll(x);
       collision_->Screen(x);
@@ -521,17 +532,34 @@ class IpoptFit {
       double objective = 0.0;
       int torque_samples = 0, pass_iterations = 0;
       solved = true;
+      std::map<std::vector<int>, SolvedPart> solved_parts;
       for (size_t k = 0; k < parts.size(); ++k) {
         std::vector<Constraint> part_cons;
+        std::vector<Key> keys;
         for (size_t i = 0; i < cons.size(); ++i)
-          if (part_of[i] == static_cast<int>(k)) part_cons.push_back(cons[i]);
-        const PartResult r = SolvePart(std::move(part_cons), parts[k], warm, IterationsLeft(out), &x, &z_lower, &z_upper, &multipliers);
+          if (part_of[i] == static_cast<int>(k)) {
+            part_cons.push_back(cons[i]);
+            keys.push_back(KeyOf(cons[i]));
+          }
+        // A part the last pass solved, with the same unknowns and rows, is
+        // the same NLP (no other part's unknowns reach it): it keeps its
+        // point, as a fit of its joints alone would, without a warm re-solve.
+        PartResult r;
+        const auto last = last_parts_.find(parts[k]);
+        if (last != last_parts_.end() && last->second.keys == keys && last->second.result.solved) {
+          r = last->second.result;
+          r.iterations = 0;
+        } else {
+          r = SolvePart(std::move(part_cons), parts[k], warm, IterationsLeft(out), &x, &z_lower, &z_upper, &multipliers);
+        }
+        solved_parts[parts[k]] = {keys, r};
         pass_iterations = std::max(pass_iterations, r.iterations);
         solved = solved && r.solved;
         ++statuses[r.message];
         objective += r.objective;
         torque_samples += r.torque_samples;
       }
+      last_parts_ = std::move(solved_parts);
       // The parts of a pass run side by side, so the pass counts its longest
       // part, as one IPOPT over all of them takes at least as many: every
       // part has the budget left at the start of the pass. Summed, the
@@ -547,7 +575,7 @@ class IpoptFit {
                      std::chrono::duration<double>(std::chrono::steady_clock::now() - clock).count());
       warm = solved;
       // check every sample; what broke its target outside the problem joins
-      int added = 0;
+      int added = JoinNearSpans(x).broken;
       if (!p_.torque_rows.empty()) {
         if (!torque_pass) {
           torque_pass = true;
@@ -585,6 +613,10 @@ class IpoptFit {
     std::string message;  // IPOPT's status, or Stalled_At_Best_Feasible
     double objective = 0.0;
     int torque_samples = 0;
+  };
+  struct SolvedPart {
+    std::vector<Key> keys;  // its constraints
+    PartResult result;
   };
 
   // One IPOPT solve over `unknowns` with constraints `cons`, warm from the
@@ -755,15 +787,35 @@ class IpoptFit {
     }
   }
 
-  // Torque rows outside the problem at x: those at or above
-  // kTorqueScreenRatio x limit join it. Returns how many joined and how many
-  // of the outside rows broke their target.
-  struct TorqueJoin {
+  // Of the rows outside the problem, how many joined it and how many broke their target.
+  struct RowJoin {
     int joined = 0;
     int broken = 0;
   };
-  TorqueJoin JoinNearTorque(const std::vector<double>& x) {
-    TorqueJoin join;
+
+  // Span constraints outside the problem at x (a cold fit's screen): those
+  // at or above kSpanScreenRatio x target join it. Returns as JoinNearTorque.
+  RowJoin JoinNearSpans(const std::vector<double>& x) {
+    RowJoin join;
+    if (span_in_.empty()) return join;  // all in
+    for (size_t id = 0; id < p_.constraints.size(); ++id) {
+      if (span_in_[id]) continue;
+      const SpanConstraint& c = p_.constraints[id];
+      double u = 0.0;
+      const double peak = ConstraintPeak(c, PointsAt(group_[id]->params, 0, x), p_.knot_period_s, &u);
+      if (peak > c.target) ++join.broken;
+      if (FitProblem::SpanNearLimit(peak, c)) {
+        span_in_[id] = true;
+        ++join.joined;
+      }
+    }
+    return join;
+  }
+
+  // Torque rows outside the problem at x: those at or above
+  // kTorqueScreenRatio x limit join it.
+  RowJoin JoinNearTorque(const std::vector<double>& x) {
+    RowJoin join;
     if (p_.torque_rows.empty()) return join;
     const Eigen::MatrixXd tau = p_.AllTorques(x);
     const size_t nr = p_.torque_rows.size();
@@ -784,6 +836,7 @@ class IpoptFit {
   std::vector<Constraint> Constraints(const std::vector<double>& x) {
     std::vector<Constraint> cons;
     for (size_t id = 0; id < p_.constraints.size(); ++id) {
+      if (!span_in_.empty() && !span_in_[id]) continue;
       Constraint c;
       c.kind = Constraint::kSpan;
       c.id = static_cast<int>(id);
@@ -890,6 +943,8 @@ class IpoptFit {
   FitProblem p_;
   std::unique_ptr<CollisionFamily> collision_;
   std::vector<const SpanConstraintGroup*> group_;  // span constraint id -> its group
+  std::map<std::vector<int>, SolvedPart> last_parts_;  // the last pass's parts, by their unknowns
+  std::vector<bool> span_in_;    // p_.constraints: in the problem (empty: all, a refit)
   std::vector<bool> torque_in_;                    // torque_data x torque_rows: in the problem
   // development: one line per pass on stderr; "2": and IPOPT's log
   bool trace_ = std::getenv("ODORI_IPOPT_TRACE") != nullptr;

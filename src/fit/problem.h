@@ -13,6 +13,8 @@
 // - velocity: the knot values and, in exact mode, the span's interior maximum
 //   in Bernstein form (ConstraintG); thesis mode: begin and middle;
 // - acceleration: the knots (q̈ is linear in a span);
+//   a cold ipopt fit screens out the velocity and acceleration constraints
+//   peaking below kSpanScreenRatio x target;
 // - torque: τ = ID(q, q̇, q̈) at every 200 Hz sample (or the knots), rows of
 //   the optimized joints, with the chain-rule Jacobian of torque_jacobian.h;
 //   samples below kTorqueScreenRatio x limit are screened out;
@@ -38,6 +40,12 @@
 namespace odori::fit_internal {
 
 inline constexpr double kTorqueScreenRatio = 0.7;  // torque samples below this x limit are screened out
+// ipopt, cold fit: span constraints peaking below this x target are screened
+// out. At 0.5 every row of bench/solver_bench's fits and each of the five
+// real clips at every default limit (level 0) ran faster; at 0.3 and 0.6 the
+// bench's lead_14s_defaults_ipopt took 27 s and 200 s, against 9-10 s
+// unscreened and 4.2-4.5 s at 0.5: its collision passes took other paths.
+inline constexpr double kSpanScreenRatio = 0.5;
 inline constexpr double kBoundTouch = 1e-12;       // |x - bound| counted as on the bound [rad]
 
 // Thesis eq. (5.1) on one span of one joint, compressed: the span's samples
@@ -194,6 +202,8 @@ class FitProblem {
   static bool TorqueNearLimit(double tau, const TorqueRow& row) {
     return std::abs(tau) >= kTorqueScreenRatio * row.limit;
   }
+  // The span screening rule: a span constraint joins at peak >= kSpanScreenRatio x target.
+  static bool SpanNearLimit(double peak, const SpanConstraint& c) { return peak >= kSpanScreenRatio * c.target; }
 
  private:
   void BuildData();

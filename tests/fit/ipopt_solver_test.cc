@@ -120,7 +120,6 @@ TEST(IpoptFitTest, SolvesTheJointsOfAnUncoupledPassApartAtTheirOwnOptima) {
   EXPECT_TRUE(all.stats.converged) << all.stats.message;
   // one part per optimized joint: all 16 but the two hands
   EXPECT_THAT(all.stats.message, HasSubstr("16 parts: 16 Solve_Succeeded"));
-  EXPECT_EQ(all.stats.outer_iterations, 1);
   double binding = 0.0;  // the limit must bind somewhere, or equal optima show little
   int longest = 0, total = 0, fitted = 0;
   for (const std::string& joint : all.spline.joint_names()) {
@@ -142,8 +141,27 @@ TEST(IpoptFitTest, SolvesTheJointsOfAnUncoupledPassApartAtTheirOwnOptima) {
   }
   EXPECT_EQ(fitted, 16);
   EXPECT_GT(binding, 0.999);
-  EXPECT_EQ(all.stats.inner_iterations, longest);
-  EXPECT_LT(longest, total);
+  // each pass counts its longest part, not their sum
+  EXPECT_GE(all.stats.inner_iterations, longest);
+  EXPECT_LT(all.stats.inner_iterations, total);
+}
+
+TEST(IpoptFitTest, ScreenedOutSpanRowsJoinWhenTheFitBreaksThem) {
+  // a cold fit leaves out the velocity and acceleration rows far from their
+  // limits at the start; the first pass breaks some of them, so a second
+  // pass solves with them in, and ends at alm's optimum, which screens none
+  const JointTrajectory& ref = SalsaLeadWindow();
+  FitOptions options = WindowOptions(std::nullopt, false);
+  MujocoInverseDynamics dyn(Hrp2());
+  const FitResult ipopt = FitTrajectory(ref, nullptr, Hrp2(), dyn, options);
+  options.solver = SolverKind::kAlm;
+  const FitResult alm = FitTrajectory(ref, nullptr, Hrp2(), dyn, options);
+  ASSERT_TRUE(ipopt.infeasible.empty()) << ipopt.infeasible.front();
+  EXPECT_TRUE(ipopt.stats.converged) << ipopt.stats.message;
+  EXPECT_EQ(ipopt.stats.outer_iterations, 2) << ipopt.stats.message;
+  EXPECT_TRUE(ipopt.certificate.all_met);
+  const double cost_ipopt = Objective(ref, ipopt, options), cost_alm = Objective(ref, alm, options);
+  EXPECT_NEAR(cost_ipopt, cost_alm, 1e-4 * cost_alm);
 }
 
 TEST(IpoptFitTest, SolvesAPassWithTorqueRowsAsOne) {
