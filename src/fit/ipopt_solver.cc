@@ -509,8 +509,9 @@ class IpoptFit {
     // a pass, when broken), as torque rows do. At every default limit, level
     // 0 (`odori run --no-render --set refine.levels=0`), salsa lead 12.3 ->
     // 7.2 s, Bandai 24.5 -> 17.1 s, the RMS error within 2e-4 of itself. Not
-    // in a refit, whose start is already at its limits: the level-2 window
-    // of bench/solver_bench, screened at 0.7, took 548 iterations against 236.
+    // in a refit, whose start is already at its limits: screened at 0.5,
+    // bench/solver_bench's level-2 window took 528 iterations against 236,
+    // and its refinement row spent the refit budget, 0.8% higher.
     if (!in_.warm_start) {
       span_in_.assign(p_.constraints.size(), false);
       JoinNearSpans(x);
