@@ -545,9 +545,12 @@ class IpoptFit {
         // A part the last pass solved, with the same unknowns and rows, is
         // the same NLP (no other part's unknowns reach it): it keeps its
         // point, as a fit of its joints alone would, without a warm re-solve.
+        // Not with collision rows, whose keys are renumbered by every screen.
+        const bool collision_rows = std::any_of(part_cons.begin(), part_cons.end(),
+                                                [](const Constraint& c) { return c.kind == Constraint::kCollision; });
         PartResult r;
         const auto last = last_parts_.find(parts[k]);
-        if (last != last_parts_.end() && last->second.keys == keys && last->second.result.solved) {
+        if (!collision_rows && last != last_parts_.end() && last->second.keys == keys && last->second.result.solved) {
           r = last->second.result;
           r.iterations = 0;
         } else {

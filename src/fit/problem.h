@@ -41,10 +41,11 @@ namespace odori::fit_internal {
 
 inline constexpr double kTorqueScreenRatio = 0.7;  // torque samples below this x limit are screened out
 // ipopt, cold fit: span constraints peaking below this x target are screened
-// out. At 0.5 every row of bench/solver_bench's fits and each of the five
-// real clips at every default limit (level 0) ran faster; at 0.3 and 0.6 the
-// bench's lead_14s_defaults_ipopt took 27 s and 200 s, against 9-10 s
-// unscreened and 4.2-4.5 s at 0.5: its collision passes took other paths.
+// out. At 0.5 the five real clips at every default limit (level 0) and
+// bench/solver_bench's fits at every default limit ran 1.3-2.1x faster, its
+// other fits as fast within the noise; at 0.3 and 0.6 the bench's
+// lead_14s_defaults_ipopt took 27 s and 200 s, against 9-10 s unscreened and
+// 4.2-4.5 s at 0.5: its collision passes took other paths.
 inline constexpr double kSpanScreenRatio = 0.5;
 inline constexpr double kBoundTouch = 1e-12;       // |x - bound| counted as on the bound [rad]
 
