@@ -41,9 +41,9 @@ namespace odori::fit_internal {
 
 inline constexpr double kTorqueScreenRatio = 0.7;  // torque samples below this x limit are screened out
 // ipopt, cold fit: span constraints peaking below this x target are screened
-// out. At 0.5 the five real clips at every default limit (level 0) and
-// bench/solver_bench's fits at every default limit ran 1.3-2.1x faster, its
-// other fits as fast within the noise; at 0.3 and 0.6 the bench's
+// out. At 0.5 the five real clips at every default limit (level 0) ran
+// 1.16-1.7x faster and bench/solver_bench's fits at every default limit
+// 1.5-2.1x, its other fits as fast within the noise; at 0.3 and 0.6 the bench's
 // lead_14s_defaults_ipopt took 27 s and 200 s, against 9-10 s unscreened and
 // 4.2-4.5 s at 0.5: its collision passes took other paths.
 inline constexpr double kSpanScreenRatio = 0.5;
