@@ -47,9 +47,16 @@ constexpr double kTolerance = 1e-6;
 constexpr double kConstraintTolerance = 1e-7;
 constexpr double kRatioTolerance = 1e-9;  // the certificate's peak/limit <= 1 + tol
 constexpr double kRefitMuMax = 1e-3;  // mu_max of a refinement refit (SetOptions)
+// A refit's split rows (IpoptFit::MoveSplits): a row at kSplitHeld x its
+// target holds its span, and a span peaking below kSplitLoose x target
+// there is held short; worth a pass while a pass gains kSplitGain.
+constexpr double kSplitHeld = 0.9999;
+constexpr double kSplitLoose = 0.999;
+constexpr double kSplitGain = 1e-4;
 
 // One constraint of a pass: a span constraint (FitProblem::constraints; the
-// interior velocity one once per sign), a torque row of a sample, a collision
+// interior velocity one once per sign, or in a refit as its two split rows,
+// rows 2 and 3), a torque row of a sample, a collision
 // row (CollisionFamily row order). Values are normalized by the target.
 struct Constraint {
   enum Kind { kSpan, kTorque, kCollision } kind = kSpan;
@@ -58,7 +65,9 @@ struct Constraint {
   std::vector<int> cols;  // torque: columns of TorqueSampleData::jac
   std::vector<int> vars;  // Jacobian columns (unknowns), unique
   double lo = -kInf, hi = kInf;
+  double u = 0.0;  // interior row of a refit: where q̇ is split (SplitVelocityRow)
 };
+
 // Warm-start key of a constraint: (kind, id, row); collision rows are
 // renumbered by every screen, so theirs restart at 0.
 using Key = std::tuple<int, int, int>;
@@ -71,8 +80,9 @@ class FitTnlp : public Ipopt::TNLP {
  public:
   FitTnlp(FitProblem& problem, CollisionFamily* collision, const std::vector<const SpanConstraintGroup*>& groups,
           std::vector<Constraint> constraints, std::vector<int> unknowns, std::vector<double>* x,
-          std::vector<double>* z_lower, std::vector<double>* z_upper, std::vector<double>* lambda)
+          std::vector<double>* z_lower, std::vector<double>* z_upper, std::vector<double>* lambda, bool split)
       : p_(problem),
+        split_(split),
         collision_(collision),
         groups_(groups),
         cons_(std::move(constraints)),
@@ -133,7 +143,7 @@ class FitTnlp : public Ipopt::TNLP {
     interior_index_.resize(cons_.size());
     for (size_t i = 0; i < cons_.size(); ++i) {
       const Constraint& c = cons_[i];
-      if (c.kind != Constraint::kSpan || !p_.constraints[c.id].interior) continue;
+      if (split_ || c.kind != Constraint::kSpan || !p_.constraints[c.id].interior) continue;
       const SpanParams& sp = groups_[c.id]->params;
       interior_index_[i].assign(16, -1);
       for (int a = 0; a < 4; ++a)
@@ -413,11 +423,13 @@ class FitTnlp : public Ipopt::TNLP {
         const std::array<double, 4> p = PointsAt(sp, 0, point_);
         std::array<double, 4> dg{};
         double g = 0.0;
-        if (sc.interior) {
+        if (sc.interior && !split_) {
           g = InteriorVelocityC1(sc, p, p_.knot_period_s, c.row == 0 ? 1.0 : -1.0, &dg);
         } else {
-          // a point constraint as the linear k . p / target in [-1, 1]
-          const std::array<double, 4> k = PointCoefficients(sc, p_.knot_period_s);
+          // a point constraint, or a refit's split interior row, as the
+          // linear k . p / target in [-1, 1]
+          const std::array<double, 4> k = sc.interior ? SplitVelocityRow(c.u, p_.knot_period_s, c.row - 2)
+                                                      : PointCoefficients(sc, p_.knot_period_s);
           for (int i = 0; i < 4; ++i) dg[i] = k[i] / sc.target;
           g = (k[0] * p[0] + k[1] * p[1] + k[2] * p[2] + k[3] * p[3]) / sc.target;
         }
@@ -444,6 +456,7 @@ class FitTnlp : public Ipopt::TNLP {
   }
 
   FitProblem& p_;
+  bool split_;  // interior velocity limits as split rows (IpoptFit::split_)
   CollisionFamily* collision_;
   const std::vector<const SpanConstraintGroup*>& groups_;
   std::vector<Constraint> cons_;
@@ -523,6 +536,7 @@ class IpoptFit {
     std::vector<double> z_lower(n, 0.0), z_upper(n, 0.0);
     std::map<Key, double> multipliers;
     bool warm = false, solved = false;
+    double previous_objective = 0.0;
     std::string message;
     for (int pass = 1; pass <= kMaxPasses; ++pass) {
       const auto clock = std::chrono::steady_clock::now();
@@ -545,12 +559,14 @@ class IpoptFit {
         // A part the last pass solved, with the same unknowns and rows, is
         // the same NLP (no other part's unknowns reach it): it keeps its
         // point, as a fit of its joints alone would, without a warm re-solve.
-        // Not with collision rows, whose keys are renumbered by every screen.
+        // Not with collision rows, whose keys are renumbered by every screen,
+        // nor in a refit, whose split rows move after every pass.
         const bool collision_rows = std::any_of(part_cons.begin(), part_cons.end(),
                                                 [](const Constraint& c) { return c.kind == Constraint::kCollision; });
         PartResult r;
         const auto last = last_parts_.find(parts[k]);
-        if (!collision_rows && last != last_parts_.end() && last->second.keys == keys && last->second.result.solved) {
+        if (!split_ && !collision_rows && last != last_parts_.end() && last->second.keys == keys &&
+            last->second.result.solved) {
           r = last->second.result;
           r.iterations = 0;
         } else {
@@ -580,6 +596,13 @@ class IpoptFit {
       warm = solved;
       // check every sample; what broke its target outside the problem joins
       int added = JoinNearSpans(x).broken;
+      // split rows that held a span short of its target move to its vertex:
+      // another pass after the first only while the last one still gained
+      // kSplitGain (each gains less: on the refinement row's level-1 refit
+      // 612.330, 612.256, 612.216, ... to 612.143 after 12 passes)
+      const int loose = MoveSplits(x);
+      if (loose > 0 && (pass == 1 || previous_objective - objective > kSplitGain * std::abs(objective))) added += loose;
+      previous_objective = objective;
       if (!p_.torque_rows.empty()) {
         if (!torque_pass) {
           torque_pass = true;
@@ -640,7 +663,7 @@ class IpoptFit {
     }
     Ipopt::SmartPtr<FitTnlp> nlp =
         new FitTnlp(p_, collision_.get(), group_, std::move(cons), unknowns, x, z_lower,
-                    z_upper, &lambda);
+                    z_upper, &lambda, split_);
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
     SetOptions(*app->Options(), warm, collision_rows, max_iterations);
     // no ipopt.opt from the working directory (fixed options); a file for
@@ -845,6 +868,18 @@ class IpoptFit {
       c.kind = Constraint::kSpan;
       c.id = static_cast<int>(id);
       c.vars = group_[id]->params.vars;
+      if (split_ && p_.constraints[id].interior) {
+        if (split_u_.empty()) split_u_.assign(p_.constraints.size(), -1.0);
+        if (split_u_[id] < 0.0) split_u_[id] = VelocityVertexU(PointsAt(group_[id]->params, 0, x));
+        c.u = split_u_[id];
+        c.lo = -1.0;
+        c.hi = 1.0;
+        c.row = 2;  // rows 2, 3: split halves 0, 1 (their own warm-start keys)
+        cons.push_back(c);
+        c.row = 3;
+        cons.push_back(std::move(c));
+        continue;
+      }
       if (p_.constraints[id].interior) {
         c.hi = 0.0;  // one per sign of q̇ (InteriorVelocityC1)
         cons.push_back(c);
@@ -949,6 +984,40 @@ class IpoptFit {
   std::vector<const SpanConstraintGroup*> group_;  // span constraint id -> its group
   std::map<std::vector<int>, SolvedPart> last_parts_;  // the last pass's parts, by their unknowns
   std::vector<bool> span_in_;    // p_.constraints: in the problem (empty: all, a refit)
+  // A refit states the interior velocity limits as split rows
+  // (SplitVelocityRow): linear, and met by its start, which sits on its
+  // limits. The exact quadratic row (InteriorVelocityC1) is where IPOPT
+  // spent its iterations: bench/solver_bench's refinement row took 721
+  // iterations (86-106 s) with it, 143 (30 s) with these, 0.05% higher in
+  // objective (565.546 against 565.279), RMS 0.11225 against 0.11223 rad.
+  // A cold fit keeps the exact row: from the unconstrained start the
+  // split points chase the vertices and stall above the optimum (README,
+  // "Six more attacks").
+  const bool split_ = in_.warm_start;
+  std::vector<double> split_u_;  // p_.constraints: an interior row's split u (-1: none yet)
+
+  // Moves every split interior row to its span's vertex at x; returns how
+  // many held their span's peak below kSplitLoose x target (they cost the
+  // fit: the vertex moved away from the split).
+  int MoveSplits(const std::vector<double>& x) {
+    if (split_u_.empty()) return 0;
+    int loose = 0;
+    for (size_t id = 0; id < p_.constraints.size(); ++id) {
+      if (split_u_[id] < 0.0) continue;
+      const SpanConstraint& c = p_.constraints[id];
+      const std::array<double, 4> p = PointsAt(group_[id]->params, 0, x);
+      double held = 0.0;
+      for (int row = 0; row < 2; ++row) {
+        const std::array<double, 4> k = SplitVelocityRow(split_u_[id], p_.knot_period_s, row);
+        held = std::max(held, std::abs(k[0] * p[0] + k[1] * p[1] + k[2] * p[2] + k[3] * p[3]) / c.target);
+      }
+      double u = 0.0;
+      const double peak = ConstraintPeak(c, p, p_.knot_period_s, &u) / c.target;
+      if (held > kSplitHeld && peak < kSplitLoose) ++loose;
+      split_u_[id] = VelocityVertexU(p);
+    }
+    return loose;
+  }
   std::vector<bool> torque_in_;                    // torque_data x torque_rows: in the problem
   // development: one line per pass on stderr; "2": and IPOPT's log
   bool trace_ = std::getenv("ODORI_IPOPT_TRACE") != nullptr;
@@ -959,7 +1028,8 @@ class IpoptFit {
 
 // Hessian of the Lagrangian: Gauss-Newton for the objective, obj_factor x
 // 2 J^T J of its residuals, plus the exact curvature of the interior velocity
-// constraints (InteriorVelocityC1, a quadratic in p); the rest of the
+// constraints (InteriorVelocityC1, a quadratic in p; a refit's split rows
+// are linear); the rest of the
 // constraint curvature is left out. The data term (5.1) is linear in the
 // unknowns, so for it this is the exact Hessian; the velocity and
 // acceleration point constraints are linear. Left out: τ(x) (its second

@@ -102,6 +102,23 @@ double ConstraintG(const SpanConstraint& c, const std::array<double, 4>& p, doub
 }
 
 
+std::array<double, 4> SplitVelocityRow(double u, double knot_period_s, int half) {
+  const double h = 1.0 / knot_period_s;
+  const std::array<double, 4> b0 = {-0.5 * h, 0.0, 0.5 * h, 0.0}, b1 = {0.0, -h, h, 0.0},
+                              b2 = {0.0, -0.5 * h, 0.0, 0.5 * h};
+  std::array<double, 4> d{};
+  for (int i = 0; i < 4; ++i) d[i] = half == 0 ? (1.0 - u) * b0[i] + u * b1[i] : (1.0 - u) * b1[i] + u * b2[i];
+  return d;
+}
+
+double VelocityVertexU(const std::array<double, 4>& p) {
+  // Bernstein coefficients of T q̇; q̇' = 0 at u = (b0 - b1) / (b0 - 2 b1 + b2)
+  const double b0 = 0.5 * (p[2] - p[0]), b1 = p[2] - p[1], b2 = 0.5 * (p[3] - p[1]);
+  const double d = b0 - 2.0 * b1 + b2;
+  const double u = d == 0.0 ? 0.5 : (b0 - b1) / d;
+  return u > 0.0 && u < 1.0 ? u : 0.5;
+}
+
 double InteriorVelocityC1(const SpanConstraint& c, const std::array<double, 4>& p, double knot_period_s,
                           double sign, std::array<double, 4>* gradient,
                           std::array<std::array<double, 4>, 4>* hessian) {

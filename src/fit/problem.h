@@ -11,7 +11,8 @@
 //   the curve by the convex hull property), moved inside by
 //   0.1 limit_margin x range (AimLower/AimUpper);
 // - velocity: the knot values and, in exact mode, the span's interior maximum
-//   in Bernstein form (ConstraintG); thesis mode: begin and middle;
+//   in Bernstein form (ConstraintG; ipopt: InteriorVelocityC1, in a refit
+//   SplitVelocityRow); thesis mode: begin and middle;
 // - acceleration: the knots (q̈ is linear in a span);
 //   a cold ipopt fit screens out the velocity and acceleration constraints
 //   peaking below kSpanScreenRatio x target;
@@ -102,6 +103,22 @@ double ConstraintG(const SpanConstraint& c, const std::array<double, 4>& p, doub
 double InteriorVelocityC1(const SpanConstraint& c, const std::array<double, 4>& p, double knot_period_s,
                           double sign, std::array<double, 4>* gradient,
                           std::array<std::array<double, 4>, 4>* hessian = nullptr);
+
+// The interior velocity limit as two linear rows, for a refit (ipopt), whose
+// start meets it. With InteriorVelocityC1's Bernstein coefficients b0, b1,
+// b2 of q̇, split at u by de Casteljau, the halves' polygons are
+// [b0, (1 - u) b0 + u b1, q̇(u)] and [q̇(u), (1 - u) b1 + u b2, b2]. With the
+// knot limits, |middle coefficient| <= target for both halves bounds the
+// span at any u (convex hull property), and at the vertex of q̇ both equal
+// its peak, so there the rows are exact. Returns d with d . p the middle
+// coefficient of half 0 (left) or 1 (right).
+std::array<double, 4> SplitVelocityRow(double u, double knot_period_s, int half);
+// The vertex of q̇ on a span with control points p, where it lies inside
+// the span; else 0.5 (q̇ is monotone there, so b1 lies between b0 and b2
+// and both split rows between the knot values: a start that meets its
+// knots meets them, and neither repeats a knot's row, as a split at 0 or 1
+// would).
+double VelocityVertexU(const std::array<double, 4>& p);
 
 // The peak a constraint bounds, for the report: |value| at a point
 // constraint, the exact peak of |q̇| over the span for an interior one; u: where.

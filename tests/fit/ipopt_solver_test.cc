@@ -15,6 +15,7 @@
 #include "motion/retarget.h"
 #include "robot/mujoco_inverse_dynamics.h"
 #include "spline/basis.h"
+#include "spline/subdivide.h"
 
 namespace odori {
 namespace {
@@ -162,6 +163,39 @@ TEST(IpoptFitTest, ScreenedOutSpanRowsJoinWhenTheFitBreaksThem) {
   EXPECT_TRUE(ipopt.certificate.all_met);
   const double cost_ipopt = Objective(ref, ipopt, options), cost_alm = Objective(ref, alm, options);
   EXPECT_NEAR(cost_ipopt, cost_alm, 1e-4 * cost_alm);
+}
+
+TEST(IpoptFitTest, ARefitsSplitRowsEndNearAlmsExactOptimum) {
+  // a refit states the interior velocity limits as rows split at the
+  // spans' vertices (linear, met by its start): on the subdivided salsa
+  // lead window with every control point free it ends certified, below
+  // its start, and near the objective of alm, whose interior rows are exact
+  const JointTrajectory& ref = SalsaLeadWindow();
+  FitOptions options = WindowOptions(std::nullopt, false);
+  MujocoInverseDynamics dyn(Hrp2());
+  const FitResult base = FitTrajectory(ref, nullptr, Hrp2(), dyn, options);
+  ASSERT_TRUE(base.certificate.all_met);
+  FitStart start;
+  start.spline = Subdivide(base.spline);
+  start.free = Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic>::Constant(start.spline.num_control_points(),
+                                                                          start.spline.num_joints(), true);
+  options.knot_period_s = start.spline.knot_period_s();
+  const FitResult ipopt = FitTrajectory(ref, nullptr, Hrp2(), dyn, options, &start);
+  options.solver = SolverKind::kAlm;
+  const FitResult alm = FitTrajectory(ref, nullptr, Hrp2(), dyn, options, &start);
+  ASSERT_TRUE(ipopt.infeasible.empty()) << ipopt.infeasible.front();
+  EXPECT_TRUE(ipopt.stats.converged) << ipopt.stats.message;
+  EXPECT_TRUE(ipopt.certificate.all_met);
+  EXPECT_TRUE(alm.certificate.all_met);
+  double velocity = 0.0;  // the limit binds
+  for (const JointCertificate& jc : ipopt.certificate.joints) velocity = std::max(velocity, jc.velocity.ratio);
+  EXPECT_GT(velocity, 0.999);
+  const double a = Objective(ref, alm, options), b = Objective(ref, ipopt, options);
+  EXPECT_LT(b, Objective(ref, base, options));
+  // at or above the exact optimum, within the 0.5% (2026-12-21:
+  // 184.886 against 184.468, 0.23%: the splits' fixed point lies above it)
+  EXPECT_GE(b, a * (1.0 - 1e-6));
+  EXPECT_LT(b, 1.005 * a);
 }
 
 TEST(IpoptFitTest, SolvesAPassWithTorqueRowsAsOne) {

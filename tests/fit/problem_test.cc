@@ -131,6 +131,52 @@ TEST(ProblemTest, InteriorVelocityC1IsTheExactSpanLimit) {
   EXPECT_GT(outside, 100);
 }
 
+TEST(ProblemTest, SplitVelocityRowsBoundTheSpanAtAnySplitAndAreExactAtTheVertex) {
+  // a refit's interior rows: with the knot velocities, the two middle
+  // coefficients of q̇ split at any u bound the span's peak from above
+  // (convex hull); split at q̇'s vertex inside the span both are q̇ there,
+  // so the larger is the peak itself; without a vertex inside, the split
+  // at 0.5 lies between the knot values
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> any_u(0.0, 1.0);
+  auto dot = [](const std::array<double, 4>& d, const std::array<double, 4>& p) {
+    return d[0] * p[0] + d[1] * p[1] + d[2] * p[2] + d[3] * p[3];
+  };
+  int inside = 0, outside = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const std::array<double, 4> p = RandomPoints(rng, 0.3);
+    const SpanPolynomial poly = SpanCoefficients(p[0], p[1], p[2], p[3]);
+    const double v0 = poly.DerivativeU(0.0) / kPeriod, v1 = poly.DerivativeU(1.0) / kPeriod;
+    const double peak = SpanPeak(p);
+    auto row = [&](double u, int half) { return dot(SplitVelocityRow(u, kPeriod, half), p); };
+    auto hull = [&](double u) {
+      return std::max({std::abs(v0), std::abs(v1), std::abs(row(u, 0)), std::abs(row(u, 1))});
+    };
+    const double u = any_u(rng);
+    ASSERT_GE(hull(u), peak * (1.0 - 1e-12)) << "trial " << trial << ", split at " << u;
+    // q̇'s vertex, where q⃛ = 0 (independently of VelocityVertexU)
+    const double vertex = -poly.c2 / (3.0 * poly.c3);
+    const double split = VelocityVertexU(p);
+    if (vertex > 1e-6 && vertex < 1.0 - 1e-6) {
+      ++inside;
+      ASSERT_NEAR(split, vertex, 1e-9) << "trial " << trial;
+      const double at_vertex = poly.DerivativeU(vertex) / kPeriod, tol = 1e-9 * std::max(1.0, std::abs(at_vertex));
+      EXPECT_NEAR(row(split, 0), at_vertex, tol) << "trial " << trial;
+      EXPECT_NEAR(row(split, 1), at_vertex, tol) << "trial " << trial;
+      EXPECT_NEAR(hull(split), peak, 1e-9 * std::max(1.0, peak)) << "trial " << trial;
+    } else if (vertex < -1e-6 || vertex > 1.0 + 1e-6) {
+      ++outside;
+      ASSERT_EQ(split, 0.5) << "trial " << trial;
+      for (int half = 0; half < 2; ++half) {
+        EXPECT_GE(row(split, half), std::min(v0, v1) - 1e-12) << "trial " << trial;
+        EXPECT_LE(row(split, half), std::max(v0, v1) + 1e-12) << "trial " << trial;
+      }
+    }
+  }
+  EXPECT_GT(inside, 1000);
+  EXPECT_GT(outside, 1000);
+}
+
 TEST(ProblemTest, DataBlockDiffersFromTheRawSumByAConstant) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(0.0, 1.0);
