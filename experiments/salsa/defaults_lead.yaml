@@ -5,14 +5,14 @@ name: salsa_defaults_lead
 description: >-
   Every default limit (angle 5 deg buffer, velocity 1.0x exact, torque 0.9x at every sample,
   self-collision 1 cm at every sample) with two refinement levels on the whole salsa lead clip.
-  Expected pass, measured on the full clip (odori run with video, 2026-12-21 20:12, commit 21dcce5,
-  default solver ipopt, ipopt refits, nothing else running): every limit certified, the closest pair
-  hip|RARM_finger at 10.0 mm (2.025 s), RMS 0.1215 rad (level 0) -> 0.1034 (level 1) -> 0.0987
-  (level 2, kept, though its refit stopped at refine.refit_iterations), and the replay completes
-  with no contact, every joint at most 0.984 of its stop threshold (RARM_JOINT0, its servo at its
-  torque cap). The level-0 fit before the span screen (0048c0c) led to a level 2 that was rejected
-  (1.0 um under the margin) and a largest tracking error of 0.47 (CHEST_JOINT0): the refits are
-  that sensitive to their start. Without the collision limit (--set fit.limits.collision.margin_m=null;
+  Expected pass, measured on the full clip (odori run with video, 2026-12-22 00:02, commit after
+  7c31a72, default solver ipopt, ipopt refits, nothing else running): 141.9 s, every limit
+  certified, RMS 0.1215 rad (level 0) -> 0.1036 (level 1) -> 0.0987 (level 2); the level-2 spline's
+  replay stops at 3.29 s (RARM_JOINT0 tracking error 1.003 of its stop threshold, its servo at its
+  torque cap), so the run keeps level 1, whose replay completes with no contact, every joint at
+  most 0.47 of its stop threshold (CHEST_JOINT0). Before a refit's split rows (21dcce5: 447.5 s)
+  level 2 passed at 0.984 (RARM_JOINT0): that joint is this clip's margin, and which refit passes
+  is chance. Without the collision limit (--set fit.limits.collision.margin_m=null;
   alm, 2026-12-17) the replay stops at a self-contact of the right wrist and the waist near 1.9 s
   (the hands start on the hips, inside the waist). CI's --quick run is the first 3 s.
 expect: pass

@@ -22,3 +22,4 @@ fit:
     torque: {scale: null}
 refine:
   levels: 2
+  keep_performed_level: false  # the verdict of the finest level (thesis fig. 6.4)

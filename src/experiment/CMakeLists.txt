@@ -37,6 +37,7 @@ if(odori_experiment_ready)
     hrpsys_pattern.cc
     human_skeleton.cc
     joint_order.cc
+    performed_level.cc
     pipeline.cc
     plots.cc
     result_files.cc

@@ -446,6 +446,8 @@ const std::vector<Field>& Fields() {
                             Positive(), "error detector thErr, thesis eq. (5.23) [rad]"));
     v.push_back(BoolField("refine.density", [](auto& c) -> auto& { return c.refine.density; },
                           "run the density detector (thesis ch. 5.4)"));
+    v.push_back(BoolField("refine.keep_performed_level", [](auto& c) -> auto& { return c.refine.keep_performed_level; },
+                          "where the finest level's replay fails, keep the finest level HRP-2 performs"));
     v.push_back(IntField("refine.min_window_control_points",
                          [](auto& c) -> auto& { return c.refine.min_window_control_points; }, 4, 1000,
                          "fewest control points re-optimized per window (thesis ch. 5.6)"));

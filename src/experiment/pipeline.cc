@@ -13,6 +13,7 @@
 #include <mujoco/mujoco.h>
 
 #include "experiment/human_skeleton.h"
+#include "experiment/performed_level.h"
 #include "experiment/plots.h"
 #include "experiment/progress.h"
 #include "experiment/report_html.h"
@@ -174,16 +175,31 @@ RunOutcome RunExperiment(const ExperimentConfig& config, const RunOptions& optio
     refined = Refine(motion.trajectory, hands, robot, dynamics, fit_options, config.refine, base);
     for (const RefineLevel& level : refined.levels) record.refine_level_times_s.push_back(level.time_s);
   }
-  const FitResult& final_fit = refine ? refined.fit : base;
   record.base_fit = &base;
-  record.final_fit = &final_fit;
   record.refine_levels = &refined.levels;
   record.timings_s.emplace_back("refine", Since(t));
 
-  // replay: the final reference on the servoed model
+  // replay: the final reference on the servoed model. Where the finest
+  // level's replay stops and an earlier level's spline completes, the run
+  // keeps the finest that HRP-2 performs, and the levels dropped say why.
   t = begin("replay");
+  std::vector<const FitResult*> candidates;
+  for (auto it = refined.level_fits.rbegin(); it != refined.level_fits.rend(); ++it) candidates.push_back(&*it);
+  candidates.push_back(&base);
+  if (!config.refine.keep_performed_level) candidates.resize(1);  // the finest alone
+  PerformedLevel performed = FinestPerformed(candidates, motion.trajectory, robot, config.replay);
+  const int kept = std::max(performed.index, 0);
+  for (int k = 0; k < kept; ++k) {
+    RefineLevel& level = refined.levels[refined.levels.size() - 1 - k];
+    level.accepted = false;
+    std::string why;
+    for (const std::string& reason : performed.failed[k]) why += (why.empty() ? "" : "; ") + reason;
+    level.note = "rejected: HRP-2 does not perform it (" + why + ")" + (level.note.empty() ? "" : "; " + level.note);
+  }
+  const FitResult& final_fit = *candidates[kept];
+  record.final_fit = &final_fit;
   const JointTrajectory reference = SampleSpline(final_fit.spline, motion.trajectory);
-  const ReplayResult replay = Replay(robot, reference, config.replay);
+  const ReplayResult replay = std::move(performed.replay);
   record.replay = &replay;
   record.pass = Verdict(final_fit, replay, &record.reasons);
   record.timings_s.emplace_back("replay", Since(t));

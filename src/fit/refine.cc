@@ -385,6 +385,7 @@ RefineResult Refine(const JointTrajectory& reference, const HandTargets* hands, 
     }
     record.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
     result.levels.push_back(record);
+    result.level_fits.push_back(result.fit);
   }
   return result;
 }

@@ -26,9 +26,10 @@ struct RefineOptions {
   //    --no-render, 2026-12-21): a squared error 28% higher is no winner at 2x.
   //  kAlm: alm without torque, blended back (its torque refits did not
   //    converge at T/4), after either fit.
-  //  kIpopt: ipopt with torque optimized, after either fit (slower, lower
-  //    RMS: 56 s against 19 s, 0.1122 against 0.1141 rad on the lead at
-  //    velocity 0.8, torque 1.0; bench/solver_bench BM_Refine).
+  //  kIpopt: ipopt with torque optimized, after either fit (lower RMS,
+  //    0.1122 against 0.1141 rad on the lead at velocity 0.8, torque 1.0,
+  //    bench/solver_bench BM_Refine: 21.8 s against 22.5 s since a refit's
+  //    split rows, 56 s against 19 s before them).
   enum class RefitSolver { kAuto, kAlm, kIpopt };
   RefitSolver refit_solver = RefitSolver::kAuto;
   // refine.refit_iterations: IPOPT iterations an ipopt refit may take, over
@@ -44,6 +45,12 @@ struct RefineOptions {
   // ended 1.8% higher in objective (575.38 against 565.28); at 1000 only
   // its last pass (39 iterations, 28 torque samples joined) is cut short.
   int refit_iterations = 1000;
+  // refine.keep_performed_level: where the finest level's spline fails its
+  // replay, the run keeps the finest level (or the level-0 fit) HRP-2
+  // performs. Read by the pipeline (experiment/performed_level.h), not by
+  // Refine; false for experiments that ask whether the finest is performed
+  // (the thesis's hierarchical replays, fig. 6.4).
+  bool keep_performed_level = true;
 };
 
 struct RefineWindow {
@@ -78,6 +85,10 @@ struct RefineLevel {
 struct RefineResult {
   FitResult fit;                    // at the finest period, certificate recomputed
   std::vector<RefineLevel> levels;  // one per level run (may stop early: nothing flagged)
+  // the fit after each level run (level_fits.back() is `fit`), for a caller
+  // that steps back to a coarser one (the pipeline, when HRP-2 does not
+  // perform the finest: experiment/performed_level.h)
+  std::vector<FitResult> level_fits;
 };
 
 // Refines `base` (the level-0 fit of `reference`). Every limit of `options`

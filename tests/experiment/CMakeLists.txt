@@ -7,7 +7,7 @@ odori_add_test(experiment_config_test
 if(TARGET odori_experiment)
   odori_add_test(experiment_test
     SOURCES spline_json_test.cc result_files_test.cc summary_test.cc plots_test.cc pipeline_test.cc
-      servo_torque_caps_test.cc human_skeleton_test.cc demo_collision_test.cc
+      servo_torque_caps_test.cc human_skeleton_test.cc demo_collision_test.cc performed_level_test.cc
     LIBS odori::experiment)
 
   # odori export: hrpsys patterns and CSV from a results directory (issue 16)

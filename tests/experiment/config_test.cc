@@ -185,6 +185,8 @@ TEST(ConfigTest, WrongTypesAreRejected) {
   EXPECT_THAT(ErrorOf("fit: {knot_period_s: [1]}"), HasSubstr("fit.knot_period_s = [1] must be a number"));
   EXPECT_THAT(ErrorOf("refine: {levels: 1.5}"), HasSubstr("refine.levels = 1.5 must be an integer"));
   EXPECT_THAT(ErrorOf("refine: {density: maybe}"), HasSubstr("refine.density = maybe must be true or false"));
+  EXPECT_THAT(ErrorOf("refine: {keep_performed_level: 2}"),
+              HasSubstr("refine.keep_performed_level = 2 must be true or false"));
   EXPECT_THAT(ErrorOf("fit: 3"), HasSubstr("fit = 3 must be a map with keys solver, knot_period_s"));
   EXPECT_THAT(ErrorOf("fit: {limits: {torque: null}}"), HasSubstr("fit.limits.torque = null must be a map"));
   EXPECT_THAT(ErrorOf("fit: {joints: RARM_JOINT0}"), HasSubstr("fit.joints = RARM_JOINT0 must be a list of joint names"));
