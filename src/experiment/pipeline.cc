@@ -201,7 +201,8 @@ RunOutcome RunExperiment(const ExperimentConfig& config, const RunOptions& optio
   const JointTrajectory reference = SampleSpline(final_fit.spline, motion.trajectory);
   const ReplayResult replay = std::move(performed.replay);
   record.replay = &replay;
-  record.pass = Verdict(final_fit, replay, &record.reasons);
+  record.pass = performed.index >= 0;  // FinestPerformed judged it (Verdict)
+  record.reasons = std::move(performed.reasons);
   record.timings_s.emplace_back("replay", Since(t));
 
   // the files of DESIGN.md §3 (the report stage), then the plots, which read
