@@ -47,6 +47,10 @@ constexpr double kTolerance = 1e-6;
 constexpr double kConstraintTolerance = 1e-7;
 constexpr double kRatioTolerance = 1e-9;  // the certificate's peak/limit <= 1 + tol
 constexpr double kRefitMuMax = 1e-3;  // mu_max of a refinement refit (SetOptions)
+// A refit's acceptable point (SetOptions): this many iterates in a row at a
+// scaled NLP error below kRefitAcceptableTol (its plateau: 1e-5..1e-3)
+constexpr int kRefitAcceptableIter = 5;
+constexpr double kRefitAcceptableTol = 1e-3;
 // A refit's split rows (IpoptFit::MoveSplits): a row at kSplitHeld x its
 // target holds its span, and a span peaking below kSplitLoose x target
 // there is held short; worth a pass while a pass gains kSplitGain.
@@ -352,7 +356,8 @@ class FitTnlp : public Ipopt::TNLP {
   }
 
   double RowTolerance(const Constraint& c) const {
-    return FeasibleRowTolerance(c.kind == Constraint::kCollision, c.hi < kInf ? c.hi : c.lo,
+    const bool quadratic = c.kind == Constraint::kSpan && p_.constraints[c.id].interior && !split_;
+    return FeasibleRowTolerance(quadratic, c.hi < kInf ? c.hi : c.lo,
                                 p_.in.options->limit_margin);
   }
 
@@ -595,27 +600,36 @@ class IpoptFit {
                      std::chrono::duration<double>(std::chrono::steady_clock::now() - clock).count());
       warm = solved;
       // check every sample; what broke its target outside the problem joins
-      int added = JoinNearSpans(x).broken;
+      const int added_spans = JoinNearSpans(x).broken;
+      int added = added_spans;
       // split rows that held a span short of its target move to its vertex:
       // another pass after the first only while the last one still gained
       // kSplitGain (each gains less: on the refinement row's level-1 refit
       // 612.330, 612.256, 612.216, ... to 612.143 after 12 passes)
       const int loose = MoveSplits(x);
-      if (loose > 0 && (pass == 1 || previous_objective - objective > kSplitGain * std::abs(objective))) added += loose;
+      const bool split_pass = loose > 0 && (pass == 1 || previous_objective - objective > kSplitGain * std::abs(objective));
+      if (split_pass) added += loose;
+      int added_torque = 0, added_collision = 0;
       previous_objective = objective;
       if (!p_.torque_rows.empty()) {
         if (!torque_pass) {
           torque_pass = true;
-          added += JoinNearTorque(x).joined + 1;
+          added_torque = JoinNearTorque(x).joined + 1;
+          added += added_torque;
         } else {
-          added += JoinNearTorque(x).broken;
+          added_torque = JoinNearTorque(x).broken;
+          added += added_torque;
         }
       }
       if (collision_) {
         collision_->MeasureAll(x);
-        added += collision_->ForceViolated();
+        added_collision = collision_->ForceViolated();
+        added += added_collision;
         collision_->Screen(x);
       }
+      if (trace_)
+        std::fprintf(stderr, "ipopt pass %d adds: %d broken span rows, %d loose splits%s, %d torque, %d collision\n", pass,
+                     added_spans, loose, split_pass ? "" : " (not worth a pass)", added_torque, added_collision);
       if (added == 0) break;
       if (pass == kMaxPasses) solved = false;
       if (BudgetSpent(out)) {
@@ -791,6 +805,22 @@ class IpoptFit {
     // in the first pass; with mu_max 1e-3 on every pass, through
     // ODORI_IPOPT_OPTIONS, 184, the objective settled by 60).
     if (in_.warm_start) o.SetNumericValue("mu_max", kRefitMuMax);
+    // A refit pass settles (its objective flat to 1e-8) long before IPOPT's
+    // tol: the dual infeasibility stays at 1e-5..1e-4 (finite-difference
+    // torque and collision Jacobians, no torque curvature in the Hessian) and
+    // its primal infeasibility at 1e-6..2e-5, so StallWatch alone
+    // stopped it 25 stale iterates later. IPOPT's acceptable-point rule, meant
+    // for such Hessians, stops it after kRefitAcceptableIter iterates that
+    // are flat, near-stationary and, its rows all linear (split rows, torque,
+    // collision), within FeasibleRowTolerance of their targets, hence inside
+    // the limits. Salsa lead at every default limit (odori run --no-render):
+    // refinement 88.2 -> 53.6 s, every level's objective within 2e-7 of itself.
+    if (in_.warm_start) {
+      o.SetIntegerValue("acceptable_iter", kRefitAcceptableIter);
+      o.SetNumericValue("acceptable_tol", kRefitAcceptableTol);
+      o.SetNumericValue("acceptable_obj_change_tol", StallWatch::kStallRelativeGain);
+      o.SetNumericValue("acceptable_constr_viol_tol", FeasibleRowTolerance(false, 1.0, p_.in.options->limit_margin));
+    }
     if (warm) {
       o.SetStringValue("warm_start_init_point", "yes");
       o.SetNumericValue("warm_start_bound_push", 1e-9);

@@ -87,27 +87,31 @@ inline bool HandBackBestFeasible(bool has_best, bool last_feasible, double last_
 }
 
 // How far past its bounds a normalized row of an iterate may be for it to
-// count as feasible for StallWatch and the hand-back of a failed pass:
-// IPOPT's own relaxation of the bounds (bound_relax_factor, 1e-8 x
-// max(1, |bound|)) and kBestFeasibleViolation. Tighter than IPOPT's
-// constr_viol_tol (1e-7): the C1 interior velocity row is quadratic
-// (max(0, B)^2 - A C <= 0, problem.h), so a violation v lets the span peak
-// pass its target by up to sqrt(v)/2 of it: 1.6e-4 at 1e-7, over the 1e-4
-// margin (thesis/composition_0.8_force_1.5 handed back an iterate 1.00004x
-// over LARM_JOINT0's velocity limit), 5e-5 at 1e-8.
-// A collision row ((d - target) / kCollisionScale) to 0.1 limit_margin: its
-// gradient is a finite difference of a distance whose closest features
-// switch, and at mu = 1e-11 IPOPT steps back and forth across its target by
-// up to 6.5e-6 (salsa lead at every default limit, level-1 refit: 70
-// iterations at the same objective to 1e-9, then a restoration phase that
-// ended Infeasible_Problem_Detected 19 units above it). The target sits
-// limit_margin x kCollisionScale (1 µm at the default) above the margin,
-// so a tenth of that short of it is still clear.
+// count as feasible for StallWatch and the hand-back of a failed pass.
+// - A row linear in the quantity it bounds (a velocity or acceleration
+//   point row, a refit's split row, a torque row: value / target; a
+//   collision row: (d - target) / kCollisionScale): 0.1 limit_margin. Its
+//   target sits limit_margin inside the limit, so a violation v keeps the
+//   limit by (limit_margin - v) of it, 0.9 of the margin here. At mu = 1e-11
+//   IPOPT steps back and forth across its targets (finite-difference
+//   Jacobians; a collision distance's closest features switch): on the
+//   salsa lead at every default limit, level-1 refit, by 6.5e-6 across a
+//   collision target for 70 iterations at the same objective to 1e-9, then
+//   a restoration phase ended Infeasible_Problem_Detected 19 units above it.
+//   A refit's acceptable point (ipopt_solver.cc SetOptions) is held to it.
+// - The C1 interior velocity row of a cold fit is quadratic (max(0, B)^2 -
+//   A C <= 0, problem.h): a violation v lets the span peak pass its target
+//   by up to sqrt(v)/2 of it, 1.6e-4 at 1e-7, over the 1e-4 margin
+//   (thesis/composition_0.8_force_1.5 handed back an iterate 1.00004x over
+//   LARM_JOINT0's velocity limit). It gets IPOPT's own relaxation of the
+//   bounds (bound_relax_factor, 1e-8 x max(1, |bound|)) and
+//   kBestFeasibleViolation, 5e-5 of the target at most; so does every row
+//   at a limit_margin below that.
 inline constexpr double kBestFeasibleViolation = 1e-10;
 inline constexpr double kIpoptBoundRelax = 1e-8;  // IPOPT's default bound_relax_factor
-inline double FeasibleRowTolerance(bool collision_row, double bound, double limit_margin) {
-  if (collision_row) return 0.1 * limit_margin;
-  return kIpoptBoundRelax * std::max(1.0, std::abs(bound)) + kBestFeasibleViolation;
+inline double FeasibleRowTolerance(bool quadratic_row, double bound, double limit_margin) {
+  const double relaxed = kIpoptBoundRelax * std::max(1.0, std::abs(bound)) + kBestFeasibleViolation;
+  return quadratic_row ? relaxed : std::max(relaxed, 0.1 * limit_margin);
 }
 
 }  // namespace odori::fit_internal

@@ -2,6 +2,8 @@
 // against alm on the same problems.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <optional>
 #include <random>
 
@@ -196,6 +198,43 @@ TEST(IpoptFitTest, ARefitsSplitRowsEndNearAlmsExactOptimum) {
   // 184.886 against 184.468, 0.23%: the splits' fixed point lies above it)
   EXPECT_GE(b, a * (1.0 - 1e-6));
   EXPECT_LT(b, 1.005 * a);
+}
+
+TEST(IpoptFitTest, ARefitStopsWhereItsObjectiveSettles) {
+  // a refit with torque and collision rows never reaches IPOPT's tol (the
+  // finite-difference Jacobians): it stops at IPOPT's acceptable point, as
+  // close to the objective as a refit that runs on to StallWatch
+  // (acceptable_iter 0 through ODORI_IPOPT_OPTIONS turns the rule off),
+  // certified, in fewer iterations
+  const JointTrajectory& ref = SalsaLeadWindow();
+  FitOptions options = WindowOptions(0.6, true);
+  MujocoInverseDynamics dyn(Hrp2());
+  const FitResult base = FitTrajectory(ref, nullptr, Hrp2(), dyn, options);
+  ASSERT_TRUE(base.certificate.all_met);
+  FitStart start;
+  start.spline = Subdivide(base.spline);
+  start.free = Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic>::Constant(start.spline.num_control_points(),
+                                                                          start.spline.num_joints(), true);
+  options.knot_period_s = start.spline.knot_period_s();
+  const FitResult acceptable = FitTrajectory(ref, nullptr, Hrp2(), dyn, options, &start);
+  const std::string file = ::testing::TempDir() + "/no_acceptable_point.opt";
+  std::FILE* f = std::fopen(file.c_str(), "w");
+  ASSERT_NE(f, nullptr);
+  std::fputs("acceptable_iter 0\n", f);
+  std::fclose(f);
+  ::setenv("ODORI_IPOPT_OPTIONS", file.c_str(), 1);
+  const FitResult stalled = FitTrajectory(ref, nullptr, Hrp2(), dyn, options, &start);
+  ::unsetenv("ODORI_IPOPT_OPTIONS");
+  ASSERT_TRUE(acceptable.infeasible.empty()) << acceptable.infeasible.front();
+  EXPECT_TRUE(acceptable.certificate.all_met);
+  EXPECT_TRUE(stalled.certificate.all_met);
+  EXPECT_THAT(acceptable.stats.message, HasSubstr("Solved_To_Acceptable_Level"));
+  EXPECT_THAT(stalled.stats.message, Not(HasSubstr("Solved_To_Acceptable_Level")));
+  EXPECT_LT(acceptable.stats.inner_iterations, stalled.stats.inner_iterations);
+  const double a = Objective(ref, acceptable, options), b = Objective(ref, stalled, options);
+  EXPECT_NEAR(a, b, 1e-4 * b);
+  std::printf("acceptable %.9g in %d iterations, stalled %.9g in %d\n", a, acceptable.stats.inner_iterations, b,
+              stalled.stats.inner_iterations);
 }
 
 TEST(IpoptFitTest, SolvesAPassWithTorqueRowsAsOne) {

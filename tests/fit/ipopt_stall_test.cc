@@ -143,29 +143,32 @@ TEST(StallWatchTest, AMoveAboveTheGainRestartsTheFlatRun) {
   EXPECT_EQ(watch.Observe(true, 478.87), Step::kStalled);
 }
 
-TEST(FeasibleRowToleranceTest, ACollisionRowMayMissItsTargetByATenthOfTheMargin) {
+TEST(FeasibleRowToleranceTest, ALinearRowMayMissItsTargetByATenthOfTheMargin) {
   // the level-1 refit's iterates stepped 6.5e-6 across the collision target
-  EXPECT_GT(FeasibleRowTolerance(true, 0.0, 1e-4), 6.5e-6);
-  EXPECT_DOUBLE_EQ(FeasibleRowTolerance(true, 0.0, 1e-4), 1e-5);
-  EXPECT_DOUBLE_EQ(FeasibleRowTolerance(true, 0.0, 1e-3), 1e-4);  // scales with the margin
+  EXPECT_GT(FeasibleRowTolerance(false, 0.0, 1e-4), 6.5e-6);
+  EXPECT_DOUBLE_EQ(FeasibleRowTolerance(false, 0.0, 1e-4), 1e-5);
+  EXPECT_DOUBLE_EQ(FeasibleRowTolerance(false, 1.0, 1e-4), 1e-5);  // a torque or split row in [-1, 1]
+  EXPECT_DOUBLE_EQ(FeasibleRowTolerance(false, -1.0, 1e-3), 1e-4);  // scales with the margin
+  // a torque row at that tolerance past its target keeps the limit
+  const double margin = 1e-4, limit = 64.0, target = limit * (1.0 - margin);
+  EXPECT_LT(target * (1.0 + FeasibleRowTolerance(false, 1.0, margin)), limit);
   // 0.1 limit_margin x kCollisionScale short of the target is 0.9 of the
   // way clear of the margin (the target sits limit_margin x kCollisionScale above it)
-  const double margin = 1e-4;
-  const double miss_m = FeasibleRowTolerance(true, 0.0, margin) * kCollisionScale;
+  const double miss_m = FeasibleRowTolerance(false, 0.0, margin) * kCollisionScale;
   EXPECT_LT(miss_m, margin * kCollisionScale);
+  // without a margin, only as far as IPOPT relaxes the bounds
+  EXPECT_DOUBLE_EQ(FeasibleRowTolerance(false, 1.0, 0.0), 1e-8 + 1e-10);
 }
 
-TEST(FeasibleRowToleranceTest, OtherRowsOnlyAsFarAsIpoptRelaxesTheirBounds) {
-  // a velocity, acceleration or torque row in [-1, 1], an interior row <= 0
-  EXPECT_DOUBLE_EQ(FeasibleRowTolerance(false, 1.0, 1e-4), 1e-8 + 1e-10);
-  EXPECT_DOUBLE_EQ(FeasibleRowTolerance(false, -1.0, 1e-4), 1e-8 + 1e-10);
-  EXPECT_DOUBLE_EQ(FeasibleRowTolerance(false, 0.0, 1e-4), 1e-8 + 1e-10);
-  // the margin does not loosen them: an interior row's violation v moves the
-  // peak by up to sqrt(v)/2 of the target, 5e-5 here, inside the 1e-4 margin
-  EXPECT_DOUBLE_EQ(FeasibleRowTolerance(false, 0.0, 0.1), FeasibleRowTolerance(false, 0.0, 1e-4));
-  EXPECT_LT(0.5 * std::sqrt(FeasibleRowTolerance(false, 0.0, 1e-4)), 1e-4);
-  // 6.5e-6 past a torque row is not feasible
-  EXPECT_LT(FeasibleRowTolerance(false, 1.0, 1e-4), 6.5e-6);
+TEST(FeasibleRowToleranceTest, TheQuadraticInteriorRowOnlyAsFarAsIpoptRelaxesItsBound) {
+  // a cold fit's interior velocity row <= 0
+  EXPECT_DOUBLE_EQ(FeasibleRowTolerance(true, 0.0, 1e-4), 1e-8 + 1e-10);
+  // the margin does not loosen it: a violation v moves the peak by up to
+  // sqrt(v)/2 of the target, 5e-5 here, inside the 1e-4 margin
+  EXPECT_DOUBLE_EQ(FeasibleRowTolerance(true, 0.0, 0.1), FeasibleRowTolerance(true, 0.0, 1e-4));
+  EXPECT_LT(0.5 * std::sqrt(FeasibleRowTolerance(true, 0.0, 1e-4)), 1e-4);
+  // where a linear row's tolerance would let it pass by 1.6e-3
+  EXPECT_GT(0.5 * std::sqrt(FeasibleRowTolerance(false, 0.0, 1e-4)), 1e-3);
 }
 
 }  // namespace
