@@ -517,6 +517,7 @@ class IpoptFit {
     const int n = p_.layout.num_vars;
     for (int v = 0; v < n; ++v)
       if (std::isfinite(p_.lower[v])) x[v] = std::clamp(x[v], p_.AimLower(v), p_.AimUpper(v));
+    const std::vector<double> start = x;  // a refit's: it meets every limit
     // From a cold start the first pass leaves torque out when kinematic
     // limits exist (as the ALM's first round): they decide most of it, and
     // the start's torques come from velocities they remove.
@@ -631,6 +632,12 @@ class IpoptFit {
         std::fprintf(stderr, "ipopt pass %d adds: %d broken span rows, %d loose splits%s, %d torque, %d collision\n", pass,
                      added_spans, loose, split_pass ? "" : " (not worth a pass)", added_torque, added_collision);
       if (added == 0) break;
+      const int broken = added_spans + added_torque + added_collision;
+      if (RestartsAtTheRefitStart(in_.warm_start, pass, broken)) {
+        if (trace_) std::fprintf(stderr, "ipopt pass %d broke %d rows: the next starts at the refit's start\n", pass, broken);
+        x = start;
+        warm = false;
+      }
       if (pass == kMaxPasses) solved = false;
       if (BudgetSpent(out)) {
         solved = false;  // rows still to join, no iterations left
@@ -814,7 +821,7 @@ class IpoptFit {
     // are flat, near-stationary and, its rows all linear (split rows, torque,
     // collision), within FeasibleRowTolerance of their targets, hence inside
     // the limits. Salsa lead at every default limit (odori run --no-render):
-    // refinement 88.2 -> 53.6 s, every level's objective within 2e-7 of itself.
+    // 90.6 -> 55.6 s, every level's objective within 2e-7 of itself.
     if (in_.warm_start) {
       o.SetIntegerValue("acceptable_iter", kRefitAcceptableIter);
       o.SetNumericValue("acceptable_tol", kRefitAcceptableTol);

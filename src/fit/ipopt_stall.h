@@ -86,6 +86,20 @@ inline bool HandBackBestFeasible(bool has_best, bool last_feasible, double last_
   return has_best && !(last_feasible && last_objective < best_objective);
 }
 
+// Whether the pass after `pass` starts at the refit's start rather than
+// where `pass` ended, its point having broken `broken_rows` rows outside
+// its problem: after a refit's first pass. Screened at its start, that pass
+// moves far: on the salsa clips at every default limit its point broke
+// 800-1,200 torque rows, and the next pass, warm from there, took 78-149
+// iterations, most of them restoring feasibility. A refit's start meets
+// every limit; from there, with the rows that broke, it took 39-43, to the
+// same objective within 5e-5 (odori run --no-render: lead 55.6 -> 44.9 s,
+// follow 84.6 -> 58.0 s). A later pass breaks a few rows (3-38 there),
+// and from its own point costs less than the way back.
+inline bool RestartsAtTheRefitStart(bool refit, int pass, int broken_rows) {
+  return refit && pass == 1 && broken_rows > 0;
+}
+
 // How far past its bounds a normalized row of an iterate may be for it to
 // count as feasible for StallWatch and the hand-back of a failed pass.
 // - A row linear in the quantity it bounds (a velocity or acceleration

@@ -201,11 +201,12 @@ TEST(IpoptFitTest, ARefitsSplitRowsEndNearAlmsExactOptimum) {
 }
 
 TEST(IpoptFitTest, ARefitStopsWhereItsObjectiveSettles) {
-  // a refit with torque and collision rows never reaches IPOPT's tol (the
-  // finite-difference Jacobians): it stops at IPOPT's acceptable point, as
-  // close to the objective as a refit that runs on to StallWatch
-  // (acceptable_iter 0 through ODORI_IPOPT_OPTIONS turns the rule off),
-  // certified, in fewer iterations
+  // a refit with torque and collision rows stops at IPOPT's acceptable
+  // point: certified, and as close to the objective as a refit that runs
+  // on to IPOPT's tol or StallWatch (acceptable_iter 0 through
+  // ODORI_IPOPT_OPTIONS turns the rule off). What it saves is measured on
+  // whole clips, where passes do not reach tol (README, solver bench); on
+  // this window both end near 192.6 in 143-149 iterations.
   const JointTrajectory& ref = SalsaLeadWindow();
   FitOptions options = WindowOptions(0.6, true);
   MujocoInverseDynamics dyn(Hrp2());
@@ -230,11 +231,9 @@ TEST(IpoptFitTest, ARefitStopsWhereItsObjectiveSettles) {
   EXPECT_TRUE(stalled.certificate.all_met);
   EXPECT_THAT(acceptable.stats.message, HasSubstr("Solved_To_Acceptable_Level"));
   EXPECT_THAT(stalled.stats.message, Not(HasSubstr("Solved_To_Acceptable_Level")));
-  EXPECT_LT(acceptable.stats.inner_iterations, stalled.stats.inner_iterations);
   const double a = Objective(ref, acceptable, options), b = Objective(ref, stalled, options);
   EXPECT_NEAR(a, b, 1e-4 * b);
-  std::printf("acceptable %.9g in %d iterations, stalled %.9g in %d\n", a, acceptable.stats.inner_iterations, b,
-              stalled.stats.inner_iterations);
+  EXPECT_LT(a, Objective(ref, base, options));
 }
 
 TEST(IpoptFitTest, SolvesAPassWithTorqueRowsAsOne) {

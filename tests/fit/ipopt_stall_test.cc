@@ -143,6 +143,14 @@ TEST(StallWatchTest, AMoveAboveTheGainRestartsTheFlatRun) {
   EXPECT_EQ(watch.Observe(true, 478.87), Step::kStalled);
 }
 
+TEST(RestartsAtTheRefitStartTest, OnlyARefitsFirstPassThatBrokeRows) {
+  EXPECT_TRUE(RestartsAtTheRefitStart(true, 1, 822));
+  EXPECT_TRUE(RestartsAtTheRefitStart(true, 1, 1));
+  EXPECT_FALSE(RestartsAtTheRefitStart(true, 1, 0));    // nothing broke: it goes on from its point
+  EXPECT_FALSE(RestartsAtTheRefitStart(true, 2, 38));   // a later pass breaks few
+  EXPECT_FALSE(RestartsAtTheRefitStart(false, 1, 297)); // a cold fit's start meets no limit
+}
+
 TEST(FeasibleRowToleranceTest, ALinearRowMayMissItsTargetByATenthOfTheMargin) {
   // the level-1 refit's iterates stepped 6.5e-6 across the collision target
   EXPECT_GT(FeasibleRowTolerance(false, 0.0, 1e-4), 6.5e-6);
