@@ -28,8 +28,9 @@ struct RefineOptions {
   //    converge at T/4), after either fit.
   //  kIpopt: ipopt with torque optimized, after either fit (lower RMS,
   //    0.1122 against 0.1141 rad on the lead at velocity 0.8, torque 1.0,
-  //    bench/solver_bench BM_Refine: 21.8 s against 22.5 s since a refit's
-  //    split rows, 56 s against 19 s before them).
+  //    bench/solver_bench BM_Refine: 11.2 s against 13.1 s on 2026-12-25,
+  //    21.8 s against 22.5 s on 2026-12-21 after a refit's split rows, 56 s
+  //    against 19 s before them).
   enum class RefitSolver { kAuto, kAlm, kIpopt };
   RefitSolver refit_solver = RefitSolver::kAuto;
   // refine.refit_iterations: IPOPT iterations an ipopt refit may take, over
