@@ -5,8 +5,8 @@ name: salsa_defaults_lead
 description: >-
   Every default limit (angle 5 deg buffer, velocity 1.0x exact, torque 0.9x at every sample,
   self-collision 1 cm at every sample) with two refinement levels on the whole salsa lead clip.
-  Expected pass, measured on the full clip (odori run with video, 2026-12-25 08:55, commit 94f7818,
-  default solver ipopt, ipopt refits, nothing else running): 50.0 s (91.3 s without video at
+  Expected pass, measured on the full clip (odori run with video, 2026-12-25 09:07, after commit d4caefb,
+  default solver ipopt, ipopt refits, nothing else running): 42.4 s (91.3 s without video at
   9250378 on the same machine), every limit certified, RMS 0.1215 rad (level 0) -> 0.1036
   (level 1) -> 0.0987 (level 2); the level-2 spline's replay stops at 3.29 s (RARM_JOINT0
   tracking error 1.003 of its stop threshold, its servo at its torque cap), so the run keeps

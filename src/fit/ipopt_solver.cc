@@ -53,10 +53,13 @@ constexpr int kRefitAcceptableIter = 5;
 constexpr double kRefitAcceptableTol = 1e-3;
 // A refit's split rows (IpoptFit::MoveSplits): a row at kSplitHeld x its
 // target holds its span, and a span peaking below kSplitLoose x target
-// there is held short; worth a pass while a pass gains kSplitGain.
+// there is held short; worth a pass while a pass gains kSplitGain. At 1e-4
+// the salsa clips at every default limit ran 1-2 passes more per refit,
+// each gaining 0.007-0.03% (odori run --no-render: lead 44.9 -> 37.0 s,
+// follow 58.0 -> 48.3 s at 1e-3, every level within 3.2e-4 in objective).
 constexpr double kSplitHeld = 0.9999;
 constexpr double kSplitLoose = 0.999;
-constexpr double kSplitGain = 1e-4;
+constexpr double kSplitGain = 1e-3;
 
 // One constraint of a pass: a span constraint (FitProblem::constraints; the
 // interior velocity one once per sign, or in a refit as its two split rows,
