@@ -167,6 +167,17 @@ TEST(IpoptFitTest, ScreenedOutSpanRowsJoinWhenTheFitBreaksThem) {
   EXPECT_NEAR(cost_ipopt, cost_alm, 1e-4 * cost_alm);
 }
 
+// A refit's start at `spline` with every control point free, and `options`
+// at its knot period
+FitStart EveryPointFree(const CubicSpline& spline, FitOptions* options) {
+  FitStart start;
+  start.spline = spline;
+  start.free = Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic>::Constant(spline.num_control_points(),
+                                                                          spline.num_joints(), true);
+  options->knot_period_s = spline.knot_period_s();
+  return start;
+}
+
 TEST(IpoptFitTest, ARefitsSplitRowsEndNearAlmsExactOptimum) {
   // a refit states the interior velocity limits as rows split at the
   // spans' vertices (linear, met by its start): on the subdivided salsa
@@ -177,11 +188,7 @@ TEST(IpoptFitTest, ARefitsSplitRowsEndNearAlmsExactOptimum) {
   MujocoInverseDynamics dyn(Hrp2());
   const FitResult base = FitTrajectory(ref, nullptr, Hrp2(), dyn, options);
   ASSERT_TRUE(base.certificate.all_met);
-  FitStart start;
-  start.spline = Subdivide(base.spline);
-  start.free = Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic>::Constant(start.spline.num_control_points(),
-                                                                          start.spline.num_joints(), true);
-  options.knot_period_s = start.spline.knot_period_s();
+  const FitStart start = EveryPointFree(Subdivide(base.spline), &options);
   const FitResult ipopt = FitTrajectory(ref, nullptr, Hrp2(), dyn, options, &start);
   options.solver = SolverKind::kAlm;
   const FitResult alm = FitTrajectory(ref, nullptr, Hrp2(), dyn, options, &start);
@@ -212,11 +219,7 @@ TEST(IpoptFitTest, ARefitStopsWhereItsObjectiveSettles) {
   MujocoInverseDynamics dyn(Hrp2());
   const FitResult base = FitTrajectory(ref, nullptr, Hrp2(), dyn, options);
   ASSERT_TRUE(base.certificate.all_met);
-  FitStart start;
-  start.spline = Subdivide(base.spline);
-  start.free = Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic>::Constant(start.spline.num_control_points(),
-                                                                          start.spline.num_joints(), true);
-  options.knot_period_s = start.spline.knot_period_s();
+  const FitStart start = EveryPointFree(Subdivide(base.spline), &options);
   const FitResult acceptable = FitTrajectory(ref, nullptr, Hrp2(), dyn, options, &start);
   const std::string file = ::testing::TempDir() + "/no_acceptable_point.opt";
   std::FILE* f = std::fopen(file.c_str(), "w");
