@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <iomanip>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -62,11 +63,10 @@ std::string Ratio(double r) {
   return out.str();
 }
 
-// the limits of `before` that hold and are broken in `after`, and those
-// that did not hold and peak higher in `after`
-std::string BrokenLimits(const Certificate& before, const Certificate& after) {
-  std::ostringstream out;
-  out << std::setprecision(9);
+}  // namespace
+
+std::vector<LostLimit> LostLimits(const Certificate& before, const Certificate& after) {
+  std::vector<LostLimit> lost;
   for (std::size_t j = 0; j < after.joints.size() && j < before.joints.size(); ++j) {
     const JointCertificate& a = after.joints[j];
     const JointCertificate& b = before.joints[j];
@@ -79,10 +79,9 @@ std::string BrokenLimits(const Certificate& before, const Certificate& after) {
                   {"acceleration", b.acceleration, a.acceleration},
                   {"torque", b.torque, a.torque}};
     for (const auto& c : checks) {
-      const bool lost = c.before.met ? !c.after.met : c.after.peak > c.before.peak;
-      if (!lost) continue;
-      out << (out.tellp() > 0 ? "; " : "") << a.joint << " " << c.name << " " << c.after.ratio << "x limit at t="
-          << c.after.time_s << " s" << (c.before.met ? "" : " (was " + Ratio(c.before.ratio) + "x)");
+      if (c.before.met ? c.after.met : c.after.peak <= c.before.peak) continue;
+      lost.push_back({a.joint, c.name, c.after.ratio, c.after.time_s,
+                      c.before.met ? std::nullopt : std::optional<double>(c.before.ratio)});
     }
   }
   // self-collision, pair by pair (a pair absent from `before` was farther
@@ -91,13 +90,30 @@ std::string BrokenLimits(const Certificate& before, const Certificate& after) {
     const auto b = std::find_if(before.collision.pairs.begin(), before.collision.pairs.end(),
                                 [&](const PairCheck& p) { return p.pair == a.pair; });
     const bool before_met = b == before.collision.pairs.end() || b->met;
-    const bool lost = before_met ? !a.met : a.min_distance_m < b->min_distance_m;
-    if (!lost) continue;
-    out << (out.tellp() > 0 ? "; " : "") << "self-collision " << a.pair << " " << a.min_distance_m << " m at t="
-        << a.time_s << " s" << (before_met ? "" : " (was " + Ratio(b->min_distance_m) + " m)");
+    if (before_met ? a.met : a.min_distance_m >= b->min_distance_m) continue;
+    lost.push_back({a.pair, nullptr, a.min_distance_m, a.time_s,
+                    before_met ? std::nullopt : std::optional<double>(b->min_distance_m)});
+  }
+  return lost;
+}
+
+std::string LostLimitsText(const std::vector<LostLimit>& lost) {
+  std::ostringstream out;
+  out << std::setprecision(9);
+  for (const LostLimit& l : lost) {
+    out << (out.tellp() > 0 ? "; " : "");
+    if (l.kind) {
+      out << l.subject << " " << l.kind << " " << l.value << "x limit at t=" << l.time_s << " s"
+          << (l.was ? " (was " + Ratio(*l.was) + "x)" : "");
+    } else {
+      out << "self-collision " << l.subject << " " << l.value << " m at t=" << l.time_s << " s"
+          << (l.was ? " (was " + Ratio(*l.was) + " m)" : "");
+    }
   }
   return out.str();
 }
+
+namespace {
 
 // The certificate of spans first_span..last_span of `spline` alone, every
 // joint: a spline of just their control points, whose 200 Hz torque grid is
@@ -164,8 +180,8 @@ CubicSpline BlendPieces(const CubicSpline& base, const CubicSpline& refit, const
       auto try_step = [&](double alpha) {
         const Eigen::VectorXd held = points;
         points = from + alpha * (to - from);
-        if (BrokenLimits(before,
-                         SpanCertificate(blend, first_span, last_span, robot, dynamics, limits, rate_hz, piece.joint))
+        if (LostLimits(before,
+                       SpanCertificate(blend, first_span, last_span, robot, dynamics, limits, rate_hz, piece.joint))
                 .empty())
           return true;
         points = held;
@@ -332,18 +348,18 @@ RefineResult Refine(const JointTrajectory& reference, const HandTargets* hands, 
     // that broke a limit (torque, or a hair over a kinematic limit, where the
     // ALM ends) is blended back towards the certified subdivided base piece by
     // piece, as far as each piece's spans keep every limit
-    std::string broken = BrokenLimits(current.certificate, refined.certificate);
+    std::vector<LostLimit> broken = LostLimits(current.certificate, refined.certificate);
     bool kept_nothing = false;  // every piece blended back to the start
     if (!broken.empty()) {
       std::vector<double> steps;
       CubicSpline blend = BlendPieces(start.spline, refined.spline, record.windows, refine.min_window_control_points,
                                       robot, dynamics, options.limits, reference.rate_hz, &steps);
       Certificate blend_certificate = CertifySpline(blend, robot, dynamics, options.limits, reference.rate_hz);
-      const std::string still = BrokenLimits(current.certificate, blend_certificate);
+      std::vector<LostLimit> still = LostLimits(current.certificate, blend_certificate);
       const long whole = std::count(steps.begin(), steps.end(), 1.0);
       const long kept = std::count(steps.begin(), steps.end(), 0.0);
       std::ostringstream msg;
-      msg << "refit broke " << broken << "; blended back piece by piece: " << whole << " of " << steps.size()
+      msg << "refit broke " << LostLimitsText(broken) << "; blended back piece by piece: " << whole << " of " << steps.size()
           << " pieces whole, " << steps.size() - whole - kept << " partly, " << kept << " not at all";
       record.note = msg.str();
       if (still.empty()) {
@@ -353,12 +369,12 @@ RefineResult Refine(const JointTrajectory& reference, const HandTargets* hands, 
         refined.stats.rms_error_rad = record.rms_error_after_rad;
         refined.stats.max_error_rad = record.max_error_after_rad;
       }
-      broken = still;
+      broken = std::move(still);
       kept_nothing = kept == static_cast<long>(steps.size());
     }
     if (!broken.empty()) {
       record.accepted = false;
-      record.note = "rejected: broke " + broken;
+      record.note = "rejected: broke " + LostLimitsText(broken);
     } else if (kept_nothing) {
       record.accepted = false;
       record.note = "rejected: " + record.note;

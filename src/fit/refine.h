@@ -4,6 +4,7 @@
 // exactly (mask 1/8{1,4,6,4,1}, eq. 5.27) and re-optimize only there.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -91,6 +92,25 @@ struct RefineResult {
   // perform the finest: experiment/performed_level.h)
   std::vector<FitResult> level_fits;
 };
+
+// A limit lost from `before` to `after` (certificates of the same joints):
+// one that held and is broken, or one that did not hold and peaks higher
+// (`was`: its ratio, or for a pair its min distance, in `before`). A pair
+// absent from `before` was farther than the certificate's query radius, so
+// it held. Refinement keeps a refit, or a blend piece, only where none is.
+struct LostLimit {
+  std::string subject;         // the joint, or the pair "A|B"
+  const char* kind = nullptr;  // "angle", "velocity", "acceleration", "torque"; nullptr: self-collision
+  double value = 0.0;          // ratio to the limit, or the pair's min distance [m]
+  double time_s = 0.0;         // where
+  std::optional<double> was;
+};
+
+std::vector<LostLimit> LostLimits(const Certificate& before, const Certificate& after);
+
+// For a level's note: "RARM_JOINT0 torque 1.02x limit at t=3.2 s (was
+// 1.01x); self-collision A|B 0.009 m at t=1.9 s", "; "-separated.
+std::string LostLimitsText(const std::vector<LostLimit>& lost);
 
 // Refines `base` (the level-0 fit of `reference`). Every limit of `options`
 // is enforced on every span the freed control points touch: angle, velocity,

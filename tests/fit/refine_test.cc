@@ -4,6 +4,7 @@
 #include <cmath>
 #include <random>
 #include <stdexcept>
+#include <tuple>
 #include <utility>
 
 #include <gmock/gmock.h>
@@ -29,6 +30,79 @@ constexpr double kRmsSlack = 0.0;  // the RMS error may not rise at all
 
 CubicSpline FineSpline(int m) {
   return CubicSpline(0.0, 0.1, {"A", "B"}, Eigen::MatrixXd::Zero(m, 2));
+}
+
+// a certificate of one joint with the given velocity and torque checks,
+// and the pairs `pairs` (name, min distance, met)
+Certificate CertificateOf(LimitCheck velocity, LimitCheck torque,
+                          const std::vector<std::tuple<std::string, double, bool>>& pairs) {
+  Certificate c;
+  JointCertificate j;
+  j.joint = "RARM_JOINT0";
+  j.velocity = velocity;
+  j.torque = torque;
+  c.joints.push_back(j);
+  for (const auto& [name, distance, met] : pairs) {
+    PairCheck p;
+    p.pair = name;
+    p.min_distance_m = distance;
+    p.met = met;
+    p.time_s = 1.5;
+    c.collision.pairs.push_back(p);
+  }
+  return c;
+}
+
+LimitCheck Check(double peak, double limit, double time_s) {
+  LimitCheck c;
+  c.enabled = true;
+  c.peak = peak;
+  c.limit = limit;
+  c.ratio = peak / limit;
+  c.time_s = time_s;
+  c.met = c.ratio <= 1.0;
+  return c;
+}
+
+TEST(LostLimitsTest, AMetLimitBrokenABrokenOnePeakingHigherAndANewPairBelowTheMargin) {
+  const Certificate before =
+      CertificateOf(Check(0.9, 1.0, 0.5), Check(102.0, 100.0, 2.0), {{"A|B", 0.008, false}});
+  // velocity held and breaks; torque broke and peaks higher; A|B broke and
+  // comes no closer; C|D was beyond the query radius and breaks
+  const Certificate after = CertificateOf(Check(1.25, 1.0, 0.75), Check(104.0, 100.0, 2.25),
+                                          {{"A|B", 0.008, false}, {"C|D", 0.004, false}});
+  const std::vector<LostLimit> lost = LostLimits(before, after);
+  ASSERT_EQ(lost.size(), 3u);
+  EXPECT_EQ(lost[0].subject, "RARM_JOINT0");
+  EXPECT_STREQ(lost[0].kind, "velocity");
+  EXPECT_DOUBLE_EQ(lost[0].value, 1.25);
+  EXPECT_DOUBLE_EQ(lost[0].time_s, 0.75);
+  EXPECT_FALSE(lost[0].was.has_value());
+  EXPECT_STREQ(lost[1].kind, "torque");
+  EXPECT_DOUBLE_EQ(lost[1].value, 1.04);
+  ASSERT_TRUE(lost[1].was.has_value());
+  EXPECT_DOUBLE_EQ(*lost[1].was, 1.02);
+  EXPECT_EQ(lost[2].subject, "C|D");
+  EXPECT_EQ(lost[2].kind, nullptr);
+  EXPECT_DOUBLE_EQ(lost[2].value, 0.004);
+  EXPECT_EQ(LostLimitsText(lost),
+            "RARM_JOINT0 velocity 1.25x limit at t=0.75 s; RARM_JOINT0 torque 1.04x limit at t=2.25 s "
+            "(was 1.02x); self-collision C|D 0.004 m at t=1.5 s");
+}
+
+TEST(LostLimitsTest, NothingLostWhereEveryLimitHoldsOrNoBrokenOneWorsens) {
+  const Certificate before =
+      CertificateOf(Check(0.9, 1.0, 0.5), Check(104.0, 100.0, 2.0), {{"A|B", 0.006, false}});
+  const Certificate after =
+      CertificateOf(Check(0.99, 1.0, 0.5), Check(103.0, 100.0, 2.0), {{"A|B", 0.007, false}, {"C|D", 0.02, true}});
+  EXPECT_TRUE(LostLimits(before, after).empty());
+  EXPECT_EQ(LostLimitsText({}), "");
+  // a pair that held and breaks is lost, however close it came before
+  const Certificate closer = CertificateOf(Check(0.9, 1.0, 0.5), Check(103.0, 100.0, 2.0),
+                                           {{"A|B", 0.006, false}, {"C|D", 0.0099, false}});
+  ASSERT_EQ(LostLimits(after, closer).size(), 2u);  // A|B closer than 0.007, C|D broken
+  EXPECT_EQ(LostLimitsText(LostLimits(after, closer)),
+            "self-collision A|B 0.006 m at t=1.5 s (was 0.007 m); self-collision C|D 0.0099 m at t=1.5 s");
 }
 
 TEST(MapWindowsTest, SupportOfTheIntervalIsFreed) {
