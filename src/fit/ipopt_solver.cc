@@ -55,7 +55,7 @@ constexpr double kRefitAcceptableTol = 1e-3;
 // target holds its span, and a span peaking below kSplitLoose x target
 // there is held short; worth a pass while a pass gains kSplitGain. At 1e-4
 // the salsa clips at every default limit ran 1-2 passes more per refit,
-// each gaining 0.007-0.03% (odori run --no-render: lead 44.9 -> 37.0 s,
+// each gaining 0.001-0.025% (odori run --no-render: lead 44.9 -> 37.0 s,
 // follow 58.0 -> 48.3 s at 1e-3, every level within 3.2e-4 in objective).
 constexpr double kSplitHeld = 0.9999;
 constexpr double kSplitLoose = 0.999;
@@ -824,7 +824,7 @@ class IpoptFit {
     // are flat, near-stationary and, its rows all linear (split rows, torque,
     // collision), within FeasibleRowTolerance of their targets, hence inside
     // the limits. Salsa lead at every default limit (odori run --no-render):
-    // 90.6 -> 55.6 s, every level's objective within 2e-7 of itself.
+    // 90.6 -> 55.6 s, each level's objective 2e-6 and 4e-5 lower than before.
     if (in_.warm_start) {
       o.SetIntegerValue("acceptable_iter", kRefitAcceptableIter);
       o.SetNumericValue("acceptable_tol", kRefitAcceptableTol);

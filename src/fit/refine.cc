@@ -57,12 +57,6 @@ void Errors(const JointTrajectory& reference, const CubicSpline& spline, const s
   *max = errors.max_rad;
 }
 
-std::string Ratio(double r) {
-  std::ostringstream out;
-  out << std::setprecision(9) << r;
-  return out.str();
-}
-
 }  // namespace
 
 std::vector<LostLimit> LostLimits(const Certificate& before, const Certificate& after) {
@@ -71,16 +65,16 @@ std::vector<LostLimit> LostLimits(const Certificate& before, const Certificate& 
     const JointCertificate& a = after.joints[j];
     const JointCertificate& b = before.joints[j];
     const struct {
-      const char* name;
+      LimitKind kind;
       const LimitCheck& before;
       const LimitCheck& after;
-    } checks[] = {{"angle", b.angle, a.angle},
-                  {"velocity", b.velocity, a.velocity},
-                  {"acceleration", b.acceleration, a.acceleration},
-                  {"torque", b.torque, a.torque}};
+    } checks[] = {{LimitKind::kAngle, b.angle, a.angle},
+                  {LimitKind::kVelocity, b.velocity, a.velocity},
+                  {LimitKind::kAcceleration, b.acceleration, a.acceleration},
+                  {LimitKind::kTorque, b.torque, a.torque}};
     for (const auto& c : checks) {
       if (c.before.met ? c.after.met : c.after.peak <= c.before.peak) continue;
-      lost.push_back({a.joint, c.name, c.after.ratio, c.after.time_s,
+      lost.push_back({a.joint, c.kind, c.after.ratio, c.after.time_s,
                       c.before.met ? std::nullopt : std::optional<double>(c.before.ratio)});
     }
   }
@@ -91,7 +85,7 @@ std::vector<LostLimit> LostLimits(const Certificate& before, const Certificate& 
                                 [&](const PairCheck& p) { return p.pair == a.pair; });
     const bool before_met = b == before.collision.pairs.end() || b->met;
     if (before_met ? a.met : a.min_distance_m >= b->min_distance_m) continue;
-    lost.push_back({a.pair, nullptr, a.min_distance_m, a.time_s,
+    lost.push_back({a.pair, LimitKind::kCollision, a.min_distance_m, a.time_s,
                     before_met ? std::nullopt : std::optional<double>(b->min_distance_m)});
   }
   return lost;
@@ -102,13 +96,13 @@ std::string LostLimitsText(const std::vector<LostLimit>& lost) {
   out << std::setprecision(9);
   for (const LostLimit& l : lost) {
     out << (out.tellp() > 0 ? "; " : "");
-    if (l.kind) {
-      out << l.subject << " " << l.kind << " " << l.value << "x limit at t=" << l.time_s << " s"
-          << (l.was ? " (was " + Ratio(*l.was) + "x)" : "");
+    const bool pair = l.kind == LimitKind::kCollision;
+    if (pair) {
+      out << "self-collision " << l.subject << " " << l.value << " m at t=" << l.time_s << " s";
     } else {
-      out << "self-collision " << l.subject << " " << l.value << " m at t=" << l.time_s << " s"
-          << (l.was ? " (was " + Ratio(*l.was) + " m)" : "");
+      out << l.subject << " " << LimitKindName(l.kind) << " " << l.value << "x limit at t=" << l.time_s << " s";
     }
+    if (l.was) out << " (was " << *l.was << (pair ? " m)" : "x)");
   }
   return out.str();
 }

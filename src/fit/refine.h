@@ -10,6 +10,7 @@
 
 #include "fit/detectors.h"
 #include "fit/fit.h"
+#include "fit/violation.h"
 
 namespace odori {
 
@@ -100,7 +101,7 @@ struct RefineResult {
 // it held. Refinement keeps a refit, or a blend piece, only where none is.
 struct LostLimit {
   std::string subject;         // the joint, or the pair "A|B"
-  const char* kind = nullptr;  // "angle", "velocity", "acceleration", "torque"; nullptr: self-collision
+  LimitKind kind = LimitKind::kAngle;  // a joint's kAngle .. kTorque, or a pair's kCollision
   double value = 0.0;          // ratio to the limit, or the pair's min distance [m]
   double time_s = 0.0;         // where
   std::optional<double> was;

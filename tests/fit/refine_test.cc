@@ -74,16 +74,16 @@ TEST(LostLimitsTest, AMetLimitBrokenABrokenOnePeakingHigherAndANewPairBelowTheMa
   const std::vector<LostLimit> lost = LostLimits(before, after);
   ASSERT_EQ(lost.size(), 3u);
   EXPECT_EQ(lost[0].subject, "RARM_JOINT0");
-  EXPECT_STREQ(lost[0].kind, "velocity");
+  EXPECT_EQ(lost[0].kind, LimitKind::kVelocity);
   EXPECT_DOUBLE_EQ(lost[0].value, 1.25);
   EXPECT_DOUBLE_EQ(lost[0].time_s, 0.75);
   EXPECT_FALSE(lost[0].was.has_value());
-  EXPECT_STREQ(lost[1].kind, "torque");
+  EXPECT_EQ(lost[1].kind, LimitKind::kTorque);
   EXPECT_DOUBLE_EQ(lost[1].value, 1.04);
   ASSERT_TRUE(lost[1].was.has_value());
   EXPECT_DOUBLE_EQ(*lost[1].was, 1.02);
   EXPECT_EQ(lost[2].subject, "C|D");
-  EXPECT_EQ(lost[2].kind, nullptr);
+  EXPECT_EQ(lost[2].kind, LimitKind::kCollision);
   EXPECT_DOUBLE_EQ(lost[2].value, 0.004);
   EXPECT_EQ(LostLimitsText(lost),
             "RARM_JOINT0 velocity 1.25x limit at t=0.75 s; RARM_JOINT0 torque 1.04x limit at t=2.25 s "
